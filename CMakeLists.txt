@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.24)
+project(orbgpu VERSION 0.1.0 DESCRIPTION "Bit-exact ORB-SLAM3 ORB extraction on the GPU" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ORBGPU_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ORBGPU_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(ORBGPU_BUILD_TOOLS "Build the command-line tools" ON)
+
+# CUDA is enabled whenever nvcc exists, so the kernels compile in CI even without a GPU.
+include(CheckLanguage)
+check_language(CUDA)
+if(CMAKE_CUDA_COMPILER)
+  if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
+    # Turing, Ampere (A100, consumer), Jetson Orin, Ada, Hopper.
+    set(CMAKE_CUDA_ARCHITECTURES 75 80 86 87 89 90)
+  endif()
+  enable_language(CUDA)
+  set(CMAKE_CUDA_STANDARD 17)
+  set(CMAKE_CUDA_STANDARD_REQUIRED ON)
+  find_package(CUDAToolkit REQUIRED)
+  set(ORBGPU_WITH_CUDA ON)
+else()
+  set(ORBGPU_WITH_CUDA OFF)
+  message(STATUS "orbgpu: no CUDA compiler found, building without the Cuda backend")
+endif()
+
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc features2d imgcodecs videoio)
+
+# Bit-exactness: no contraction of float expressions into FMA anywhere (spec 5.1).
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>
+                    $<$<COMPILE_LANGUAGE:CUDA>:-fmad=false>)
+
+add_subdirectory(src)
+if(ORBGPU_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(ORBGPU_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ORBGPU_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/adapters/orbslam3/CMakeLists.txt)
+  add_subdirectory(adapters/orbslam3)
+endif()
+include(${CMAKE_CURRENT_SOURCE_DIR}/datasets.cmake OPTIONAL)

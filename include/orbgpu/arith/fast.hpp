@@ -1,0 +1,77 @@
+#pragma once
+// FAST-9/16 segment test and score (cv::FAST, TYPE_9_16), spec 3.4, in a per-pixel form.
+//
+// fast_score() returns the largest threshold at which the pixel is still a corner, minus
+// nothing more: a pixel is a corner at threshold t (0 <= t <= 255) exactly when
+// fast_score() >= t. The score does not depend on t, so one score map serves both the
+// initial and the fallback threshold. The 16-pixel ring has radius 3.
+#include <cstdint>
+
+#include "orbgpu/arith/hd.hpp"
+
+namespace orbgpu::arith {
+
+inline constexpr int kFastRadius = 3;
+
+// Ring position k (0..15) as (dx, dy), in OpenCV's order.
+ORBGPU_HD inline int fast_ring_dx(int k) {
+  constexpr int dx[16] = {0, 1, 2, 3, 3, 3, 2, 1, 0, -1, -2, -3, -3, -3, -2, -1};
+  return dx[k];
+}
+ORBGPU_HD inline int fast_ring_dy(int k) {
+  constexpr int dy[16] = {3, 3, 2, 1, 0, -1, -2, -3, -3, -3, -2, -1, 0, 1, 2, 3};
+  return dy[k];
+}
+
+// Score of the pixel at p (pitch in bytes): max over the 16 arcs of 9 consecutive ring pixels
+// of max(min d, min -d), minus 1, where d = centre - ring. Can be negative (never a corner).
+ORBGPU_HD inline int fast_score(const std::uint8_t* p, int pitch) {
+  const int centre = p[0];
+  int d[16];
+  for (int k = 0; k < 16; ++k) d[k] = centre - p[fast_ring_dy(k) * pitch + fast_ring_dx(k)];
+  int best = -1000;
+  for (int s = 0; s < 16; ++s) {
+    int lo = 1000, hi = -1000;
+    for (int j = 0; j < 9; ++j) {
+      const int v = d[(s + j) & 15];
+      lo = imin(lo, v);
+      hi = imax(hi, v);
+    }
+    best = imax(best, imax(lo, -hi));
+  }
+  return best - 1;
+}
+
+ORBGPU_HD inline int fast_clamp_threshold(int t) { return iclamp(t, 0, 255); }
+
+// A rectangle of tested pixels [x0, x1] x [y0, y1] (inclusive), in one coordinate frame.
+struct PixelZone {
+  int x0, y0, x1, y1;
+  ORBGPU_HD bool contains(int x, int y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
+  ORBGPU_HD bool empty() const { return x1 < x0 || y1 < y0; }
+};
+
+// Score-map value used by non-maximum suppression: the score where the pixel is a corner at
+// threshold t inside the zone, 0 elsewhere (cv::FAST zero-fills the untested margin).
+ORBGPU_HD inline int fast_suppression_value(const int* scores, int score_pitch, int x, int y,
+                                            const PixelZone& zone, int t) {
+  if (!zone.contains(x, y)) return 0;
+  const int s = scores[y * score_pitch + x];
+  return s >= t ? s : 0;
+}
+
+// Whether the corner at (x, y) survives 3x3 non-maximum suppression (strictly greater than all
+// eight neighbours) inside its zone at threshold t. scores[] holds fast_score() per pixel.
+ORBGPU_HD inline bool fast_keep(const int* scores, int score_pitch, int x, int y,
+                                const PixelZone& zone, int t) {
+  const int s = fast_suppression_value(scores, score_pitch, x, y, zone, t);
+  if (s <= 0) return false;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx)
+      if ((dx != 0 || dy != 0) &&
+          fast_suppression_value(scores, score_pitch, x + dx, y + dy, zone, t) >= s)
+        return false;
+  return true;
+}
+
+}  // namespace orbgpu::arith

@@ -1,0 +1,36 @@
+set(ORBGPU_SOURCES
+  common/dump.cpp
+  common/extractor.cpp
+  common/extractor_config.cpp
+  common/host_pipeline.cpp
+  common/input_checks.cpp
+  common/scale_tables.cpp
+  cpu_reference/reference_primitives.cpp
+  portable/portable_primitives.cpp
+  portable/portable_stages.cpp)
+
+if(ORBGPU_WITH_CUDA)
+  file(GLOB ORBGPU_CUDA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cuda/*.cu
+                                                 ${CMAKE_CURRENT_SOURCE_DIR}/cuda/*.cpp)
+  list(APPEND ORBGPU_SOURCES ${ORBGPU_CUDA_SOURCES})
+endif()
+if(NOT ORBGPU_CUDA_SOURCES)
+  list(APPEND ORBGPU_SOURCES common/no_cuda_backend.cpp)
+endif()
+
+add_library(orbgpu ${ORBGPU_SOURCES})
+add_library(orbgpu::orbgpu ALIAS orbgpu)
+target_include_directories(orbgpu
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(orbgpu PUBLIC opencv_core opencv_imgproc PRIVATE opencv_features2d)
+target_compile_options(orbgpu PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra>)
+if(ORBGPU_WITH_CUDA)
+  target_link_libraries(orbgpu PRIVATE CUDA::cudart_static)
+  set_target_properties(orbgpu PROPERTIES CUDA_SEPARABLE_COMPILATION OFF)
+  target_compile_definitions(orbgpu PUBLIC ORBGPU_WITH_CUDA=1)
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
+  add_subdirectory(io)
+endif()

@@ -1,0 +1,101 @@
+#include "orbgpu/dump.hpp"
+
+#include <cinttypes>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace orbgpu {
+namespace {
+
+std::string format_float(float v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v));
+  return buf;
+}
+
+[[noreturn]] void fail(const std::string& name, int line, const std::string& what) {
+  throw std::runtime_error(name + ":" + std::to_string(line) + ": " + what);
+}
+
+int hex_digit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+}  // namespace
+
+std::string format_dump(const Features& f, cv::Size image_size) {
+  const int n = static_cast<int>(f.keypoints.size());
+  if (n > 0 && (f.descriptors.rows != n || f.descriptors.cols != 32 ||
+                f.descriptors.type() != CV_8U))
+    throw std::invalid_argument("format_dump: descriptors must be n x 32 CV_8U");
+  std::string out = "# n=" + std::to_string(n) + " monoIndex=" + std::to_string(f.mono_count) +
+                    " w=" + std::to_string(image_size.width) +
+                    " h=" + std::to_string(image_size.height) + "\n";
+  static const char* digits = "0123456789abcdef";
+  for (int i = 0; i < n; ++i) {
+    const cv::KeyPoint& k = f.keypoints[i];
+    out += std::to_string(i) + '\t' + format_float(k.pt.x) + '\t' + format_float(k.pt.y) + '\t' +
+           format_float(k.size) + '\t' + format_float(k.angle) + '\t' + format_float(k.response) +
+           '\t' + std::to_string(k.octave) + '\t';
+    const std::uint8_t* d = f.descriptors.ptr<std::uint8_t>(i);
+    for (int b = 0; b < 32; ++b) {
+      out += digits[d[b] >> 4];
+      out += digits[d[b] & 15];
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+void write_dump(const std::string& path, const Features& features, cv::Size image_size) {
+  std::ofstream os(path, std::ios::binary);
+  if (!os) throw std::runtime_error("cannot write dump '" + path + "'");
+  os << format_dump(features, image_size);
+  if (!os) throw std::runtime_error("error writing dump '" + path + "'");
+}
+
+Dump parse_dump(std::istream& in, const std::string& name) {
+  std::string line;
+  if (!std::getline(in, line)) fail(name, 1, "empty file, expected '# n=... monoIndex=...'");
+  Dump d;
+  int n = 0;
+  if (std::sscanf(line.c_str(), "# n=%d monoIndex=%d w=%d h=%d", &n, &d.features.mono_count,
+                  &d.image_size.width, &d.image_size.height) != 4 || n < 0)
+    fail(name, 1, "bad header '" + line + "'");
+  d.features.keypoints.reserve(n);
+  d.features.descriptors = cv::Mat(n, 32, CV_8U);
+  for (int i = 0; i < n; ++i) {
+    const int lineno = i + 2;
+    if (!std::getline(in, line)) fail(name, lineno, "file ends after " + std::to_string(i) + " of " + std::to_string(n) + " keypoints");
+    std::istringstream ls(line);
+    int index = -1, octave = 0;
+    float x, y, size, angle, response;
+    std::string hex;
+    if (!(ls >> index >> x >> y >> size >> angle >> response >> octave >> hex) || index != i ||
+        hex.size() != 64)
+      fail(name, lineno, "malformed keypoint line");
+    cv::KeyPoint k(x, y, size, angle, response, octave, -1);
+    d.features.keypoints.push_back(k);
+    std::uint8_t* row = d.features.descriptors.ptr<std::uint8_t>(i);
+    for (int b = 0; b < 32; ++b) {
+      const int hi = hex_digit(hex[2 * b]), lo = hex_digit(hex[2 * b + 1]);
+      if (hi < 0 || lo < 0) fail(name, lineno, "bad descriptor hex");
+      row[b] = static_cast<std::uint8_t>(hi * 16 + lo);
+    }
+  }
+  if (n == 0) d.features.descriptors.release();
+  return d;
+}
+
+Dump read_dump(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open dump '" + path + "'");
+  return parse_dump(in, path);
+}
+
+}  // namespace orbgpu

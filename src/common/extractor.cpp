@@ -1,0 +1,71 @@
+#include "orbgpu/extractor.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <stdexcept>
+
+#include "../cpu_reference/reference_primitives.hpp"
+#include "../portable/portable_primitives.hpp"
+#include "cuda_backend_factory.hpp"
+#include "host_pipeline.hpp"
+#include "input_checks.hpp"
+
+namespace orbgpu {
+
+std::string to_string(Backend backend) {
+  switch (backend) {
+    case Backend::Reference: return "reference";
+    case Backend::Portable: return "portable";
+    case Backend::Cuda: return "cuda";
+  }
+  return "unknown";
+}
+
+Backend parse_backend(const std::string& name) {
+  std::string s = name;
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (s == "reference") return Backend::Reference;
+  if (s == "portable") return Backend::Portable;
+  if (s == "cuda") return Backend::Cuda;
+  throw std::invalid_argument("unknown backend '" + name + "' (expected reference, portable or cuda)");
+}
+
+bool cuda_available() { return cuda_device_available(); }
+
+Extractor::Extractor(const ExtractorConfig& config, Backend backend)
+    : config_(config), scales_(ScaleTables::compute(config)), backend_(backend) {
+  switch (backend) {
+    case Backend::Reference:
+      impl_ = std::make_unique<HostPipeline>(config, make_reference_primitives());
+      break;
+    case Backend::Portable:
+      impl_ = std::make_unique<HostPipeline>(config, make_portable_primitives());
+      break;
+    case Backend::Cuda:
+      impl_ = make_cuda_backend(config);
+      break;
+  }
+}
+
+Extractor::~Extractor() = default;
+Extractor::Extractor(Extractor&&) noexcept = default;
+Extractor& Extractor::operator=(Extractor&&) noexcept = default;
+
+Features Extractor::extract(const cv::Mat& gray, LappingArea lapping) {
+  check_input_image(gray, "input image");
+  return impl_->extract(gray, lapping);
+}
+
+StereoFeatures Extractor::extract_stereo(const cv::Mat& left, const cv::Mat& right,
+                                         LappingArea left_lapping, LappingArea right_lapping) {
+  check_input_image(left, "left image");
+  check_input_image(right, "right image");
+  return impl_->extract_stereo(left, right, left_lapping, right_lapping);
+}
+
+std::vector<cv::Mat> Extractor::pyramid() const { return impl_->pyramid(); }
+const ExtractorConfig& Extractor::config() const { return config_; }
+const ScaleTables& Extractor::scales() const { return scales_; }
+Backend Extractor::backend() const { return backend_; }
+
+}  // namespace orbgpu

@@ -1,0 +1,61 @@
+#include "orbgpu/extractor_config.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+namespace orbgpu {
+namespace {
+
+void require(bool ok, const std::string& message) {
+  if (!ok) throw std::invalid_argument("orbgpu::ExtractorConfig: " + message);
+}
+
+}  // namespace
+
+void ExtractorConfig::validate() const {
+  require(nfeatures >= 1 && nfeatures <= 1000000,
+          "nfeatures must be in [1, 1000000], got " + std::to_string(nfeatures));
+  require(std::isfinite(scale_factor) && scale_factor > 1.f && scale_factor <= 16.f,
+          "scale_factor must be in (1, 16], got " + std::to_string(scale_factor));
+  require(nlevels >= 1 && nlevels <= 32,
+          "nlevels must be in [1, 32], got " + std::to_string(nlevels));
+  require(ini_th_fast >= 0 && ini_th_fast <= 255,
+          "ini_th_fast must be in [0, 255], got " + std::to_string(ini_th_fast));
+  require(min_th_fast >= 0 && min_th_fast <= 255,
+          "min_th_fast must be in [0, 255], got " + std::to_string(min_th_fast));
+}
+
+ExtractorConfig load_orbslam3_settings(const std::string& path, ExtractorConfig defaults) {
+  cv::FileStorage fs;
+  try {
+    fs.open(path, cv::FileStorage::READ);
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error("cannot parse ORB-SLAM3 settings '" + path + "': " + e.what());
+  }
+  if (!fs.isOpened()) throw std::runtime_error("cannot open ORB-SLAM3 settings '" + path + "'");
+  ExtractorConfig c = defaults;
+  auto read_int = [&](const char* key, int& out) {
+    const cv::FileNode n = fs[key];
+    if (n.empty()) return;
+    if (!n.isInt() && !n.isReal())
+      throw std::invalid_argument(path + ": " + key + " must be a number");
+    out = static_cast<int>(n.real());
+  };
+  read_int("ORBextractor.nFeatures", c.nfeatures);
+  read_int("ORBextractor.nLevels", c.nlevels);
+  read_int("ORBextractor.iniThFAST", c.ini_th_fast);
+  read_int("ORBextractor.minThFAST", c.min_th_fast);
+  const cv::FileNode sf = fs["ORBextractor.scaleFactor"];
+  if (!sf.empty()) {
+    if (!sf.isInt() && !sf.isReal())
+      throw std::invalid_argument(path + ": ORBextractor.scaleFactor must be a number");
+    c.scale_factor = static_cast<float>(sf.real());
+  }
+  c.validate();
+  return c;
+}
+
+}  // namespace orbgpu

@@ -1,0 +1,33 @@
+#pragma once
+// ORB-SLAM3's extractor pipeline on the host, generic over the image primitives it calls.
+#include <memory>
+#include <vector>
+
+#include "backend_impl.hpp"
+#include "orbgpu/extractor_config.hpp"
+#include "orbgpu/scale_tables.hpp"
+#include "stage_primitives.hpp"
+
+namespace orbgpu {
+
+class HostPipeline final : public BackendImpl {
+ public:
+  HostPipeline(const ExtractorConfig& config, std::unique_ptr<StagePrimitives> primitives);
+
+  Features extract(const cv::Mat& gray, LappingArea lapping) override;
+  std::vector<cv::Mat> pyramid() const override;
+
+ private:
+  void build_pyramid(const cv::Mat& image);
+  std::vector<cv::KeyPoint> detect_and_distribute(int level) const;
+  void compute_descriptors(int level, const std::vector<cv::KeyPoint>& keypoints,
+                           cv::Mat& descriptors) const;
+
+  ExtractorConfig config_;
+  ScaleTables scales_;
+  std::unique_ptr<StagePrimitives> prim_;
+  std::vector<cv::Mat> padded_;  // (w + 38) x (h + 38) per level
+  std::vector<cv::Mat> levels_;  // interior views of padded_
+};
+
+}  // namespace orbgpu

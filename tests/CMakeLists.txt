@@ -1,0 +1,49 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# The golden dumps of the real ORB-SLAM3 extractor, unpacked at configure time.
+set(ORBGPU_GOLDEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/golden)
+if(NOT EXISTS ${ORBGPU_GOLDEN_DIR}/default
+   OR ${CMAKE_CURRENT_SOURCE_DIR}/data/golden.tar.xz IS_NEWER_THAN ${ORBGPU_GOLDEN_DIR}/default)
+  file(MAKE_DIRECTORY ${ORBGPU_GOLDEN_DIR})
+  file(ARCHIVE_EXTRACT INPUT ${CMAKE_CURRENT_SOURCE_DIR}/data/golden.tar.xz
+       DESTINATION ${ORBGPU_GOLDEN_DIR})
+endif()
+set(ORBGPU_TEST_IMAGE_DIR /usr/share/doc/opencv-doc/examples/data CACHE PATH
+    "Folder with the opencv-doc sample images the golden dumps were made from")
+
+add_library(orbgpu_test_support STATIC support/test_images.cpp support/golden.cpp)
+target_include_directories(orbgpu_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(orbgpu_test_support PUBLIC orbgpu GTest::gtest)
+target_compile_definitions(orbgpu_test_support PUBLIC
+  ORBGPU_GOLDEN_DIR="${ORBGPU_GOLDEN_DIR}"
+  ORBGPU_TEST_IMAGE_DIR="${ORBGPU_TEST_IMAGE_DIR}"
+  ORBGPU_PATTERN_CSV="${CMAKE_CURRENT_SOURCE_DIR}/data/orb_pattern_256.csv")
+
+# CPU tests (run in CI).
+add_executable(orbgpu_tests
+  test_golden.cpp
+  test_bad_input.cpp
+  test_scale_tables.cpp
+  test_spec_vectors.cpp
+  test_dump.cpp)
+target_link_libraries(orbgpu_tests PRIVATE orbgpu_test_support opencv_imgcodecs GTest::gtest_main)
+gtest_discover_tests(orbgpu_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
+
+file(GLOB ORBGPU_STAGE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stages/*.cpp)
+if(ORBGPU_STAGE_TESTS)
+  add_executable(orbgpu_stage_tests ${ORBGPU_STAGE_TESTS})
+  target_link_libraries(orbgpu_stage_tests PRIVATE orbgpu_test_support opencv_imgcodecs
+                        opencv_features2d GTest::gtest_main)
+  target_include_directories(orbgpu_stage_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  gtest_discover_tests(orbgpu_stage_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
+endif()
+
+if(ORBGPU_WITH_CUDA AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cuda/CMakeLists.txt)
+  add_subdirectory(cuda)
+endif()
+foreach(sub synth datasets tools adapter agree)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()

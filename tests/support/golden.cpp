@@ -1,0 +1,67 @@
+#include "support/golden.hpp"
+
+#include <algorithm>
+#include <dirent.h>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace orbgpu::test {
+
+const std::vector<GoldenSet>& golden_sets() {
+  static const std::vector<GoldenSet> sets = {
+      {"default", ExtractorConfig{1200, 1.2f, 8, 20, 7}, LappingArea{0, 1000}},
+      {"stereo", ExtractorConfig{1200, 1.2f, 8, 20, 7}, LappingArea{0, 0}},
+      {"kitti", ExtractorConfig{2000, 1.2f, 8, 20, 7}, LappingArea{0, 1000}},
+      {"variant", ExtractorConfig{500, 1.5f, 4, 12, 5}, LappingArea{100, 400}},
+  };
+  return sets;
+}
+
+const GoldenSet& golden_set(const std::string& folder) {
+  for (const GoldenSet& s : golden_sets())
+    if (s.folder == folder) return s;
+  throw std::invalid_argument("no golden set " + folder);
+}
+
+std::vector<std::string> golden_names(const std::string& folder) {
+  std::vector<std::string> names;
+  const std::string dir = std::string(ORBGPU_GOLDEN_DIR) + "/" + folder;
+  if (DIR* d = ::opendir(dir.c_str())) {
+    while (const dirent* e = ::readdir(d)) {
+      const std::string f = e->d_name;
+      if (f.size() > 4 && f.compare(f.size() - 4, 4, ".tsv") == 0) names.push_back(f.substr(0, f.size() - 4));
+    }
+    ::closedir(d);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::string golden_path(const std::string& folder, const std::string& name) {
+  return std::string(ORBGPU_GOLDEN_DIR) + "/" + folder + "/" + name + ".tsv";
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string first_difference(const std::string& expected, const std::string& actual) {
+  if (expected == actual) return {};
+  std::istringstream e(expected), a(actual);
+  std::string le, la;
+  for (int line = 1;; ++line) {
+    const bool he = static_cast<bool>(std::getline(e, le));
+    const bool ha = static_cast<bool>(std::getline(a, la));
+    if (!he && !ha) return "files differ only in trailing bytes";
+    if (!he || !ha || le != la)
+      return "line " + std::to_string(line) + "\n  expected: " + (he ? le : "<end>") +
+             "\n  actual:   " + (ha ? la : "<end>");
+  }
+}
+
+}  // namespace orbgpu::test
