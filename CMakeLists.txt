@@ -12,11 +12,15 @@ endif()
 option(ORBGPU_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ORBGPU_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(ORBGPU_BUILD_TOOLS "Build the command-line tools" ON)
+option(ORBGPU_ENABLE_CUDA "Build the Cuda backend when nvcc is found" ON)
+option(ORBGPU_BUILD_SYNTH "Build the synthetic dataset generator and the EuRoC reader" ON)
 
 # CUDA is enabled whenever nvcc exists, so the kernels compile in CI even without a GPU.
 include(CheckLanguage)
-check_language(CUDA)
-if(CMAKE_CUDA_COMPILER)
+if(ORBGPU_ENABLE_CUDA)
+  check_language(CUDA)
+endif()
+if(ORBGPU_ENABLE_CUDA AND CMAKE_CUDA_COMPILER)
   if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
     # Turing, Ampere (A100, consumer), Jetson Orin, Ada, Hopper.
     set(CMAKE_CUDA_ARCHITECTURES 75 80 86 87 89 90)

@@ -31,6 +31,6 @@ if(ORBGPU_WITH_CUDA)
   target_compile_definitions(orbgpu PUBLIC ORBGPU_WITH_CUDA=1)
 endif()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
+if(ORBGPU_BUILD_SYNTH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
   add_subdirectory(io)
 endif()

@@ -1,1 +1,10 @@
-
+find_package(CLI11 CONFIG REQUIRED)
+set(ORBGPU_TOOL_SUBDIRS extract agree)
+if(ORBGPU_BUILD_SYNTH)
+  list(APPEND ORBGPU_TOOL_SUBDIRS synth)
+endif()
+foreach(sub ${ORBGPU_TOOL_SUBDIRS})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()

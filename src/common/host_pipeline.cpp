@@ -36,6 +36,10 @@ void HostPipeline::build_pyramid(const cv::Mat& image) {
     if (l == 0) {
       image.copyTo(levels_[0]);
       prim_->make_border(image, padded_[0], false);
+    } else if (sz.area() == 0) {
+      // Levels that round to no pixels (tiny images, many levels) hold nothing; ORB-SLAM3's
+      // cv::resize would throw here.
+      padded_[l].setTo(0);
     } else {
       prim_->downscale(levels_[l - 1], levels_[l]);
       prim_->make_border(levels_[l], padded_[l], true);

@@ -42,6 +42,10 @@ void downscale(const cv::Mat& src, cv::Mat& dst) {
 void make_border(const cv::Mat& source, cv::Mat& padded, int border, bool isolated) {
   CV_Assert(source.type() == CV_8UC1);
   CV_Assert(padded.rows == source.rows + 2 * border && padded.cols == source.cols + 2 * border);
+  if (source.empty()) {  // nothing to reflect
+    padded.setTo(0);
+    return;
+  }
   // Without BORDER_ISOLATED the border takes the parent image's real pixels where a sub-view
   // has neighbours, and reflects only beyond them (what cv::copyMakeBorder does).
   cv::Mat region = source;

@@ -1,12 +1,23 @@
 #include "support/golden.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <dirent.h>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 namespace orbgpu::test {
+
+namespace {
+
+// ORBGPU_GOLDEN_DIR from the environment (for bundled test binaries), else the build's copy.
+std::string golden_dir() {
+  if (const char* env = std::getenv("ORBGPU_GOLDEN_DIR")) return env;
+  return ORBGPU_GOLDEN_DIR;
+}
+
+}  // namespace
 
 const std::vector<GoldenSet>& golden_sets() {
   static const std::vector<GoldenSet> sets = {
@@ -26,7 +37,7 @@ const GoldenSet& golden_set(const std::string& folder) {
 
 std::vector<std::string> golden_names(const std::string& folder) {
   std::vector<std::string> names;
-  const std::string dir = std::string(ORBGPU_GOLDEN_DIR) + "/" + folder;
+  const std::string dir = golden_dir() + "/" + folder;
   if (DIR* d = ::opendir(dir.c_str())) {
     while (const dirent* e = ::readdir(d)) {
       const std::string f = e->d_name;
@@ -39,7 +50,7 @@ std::vector<std::string> golden_names(const std::string& folder) {
 }
 
 std::string golden_path(const std::string& folder, const std::string& name) {
-  return std::string(ORBGPU_GOLDEN_DIR) + "/" + folder + "/" + name + ".tsv";
+  return golden_dir() + "/" + folder + "/" + name + ".tsv";
 }
 
 std::string read_file(const std::string& path) {

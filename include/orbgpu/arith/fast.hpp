@@ -53,16 +53,19 @@ struct PixelZone {
 
 // Score-map value used by non-maximum suppression: the score where the pixel is a corner at
 // threshold t inside the zone, 0 elsewhere (cv::FAST zero-fills the untested margin).
-ORBGPU_HD inline int fast_suppression_value(const int* scores, int score_pitch, int x, int y,
+template <class Score>
+ORBGPU_HD inline int fast_suppression_value(const Score* scores, int score_pitch, int x, int y,
                                             const PixelZone& zone, int t) {
   if (!zone.contains(x, y)) return 0;
-  const int s = scores[y * score_pitch + x];
+  const int s = scores[static_cast<long long>(y) * score_pitch + x];
   return s >= t ? s : 0;
 }
 
 // Whether the corner at (x, y) survives 3x3 non-maximum suppression (strictly greater than all
-// eight neighbours) inside its zone at threshold t. scores[] holds fast_score() per pixel.
-ORBGPU_HD inline bool fast_keep(const int* scores, int score_pitch, int x, int y,
+// eight neighbours) inside its zone at threshold t. scores[] holds fast_score() per pixel
+// (any signed integer type wide enough for -256..254).
+template <class Score>
+ORBGPU_HD inline bool fast_keep(const Score* scores, int score_pitch, int x, int y,
                                 const PixelZone& zone, int t) {
   const int s = fast_suppression_value(scores, score_pitch, x, y, zone, t);
   if (s <= 0) return false;

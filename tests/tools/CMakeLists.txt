@@ -1,0 +1,13 @@
+# Command-line tests of the tools, run against the built binaries.
+if(TARGET orbgpu-extract)
+  set(ORBGPU_EXTRACT_CASES
+    golden_stereo golden_variant golden_portable cuda help summary fused_offsets missing_file
+    dump_dir settings bad_values no_images unreadable_image extraction_failure)
+  foreach(case ${ORBGPU_EXTRACT_CASES})
+    add_test(NAME orbgpu_extract_${case}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/extract_cli_test.sh ${case}
+                     $<TARGET_FILE:orbgpu-extract> ${ORBGPU_GOLDEN_DIR} ${ORBGPU_TEST_IMAGE_DIR}
+                     ${CMAKE_CURRENT_BINARY_DIR}/extract_${case})
+    set_tests_properties(orbgpu_extract_${case} PROPERTIES TIMEOUT 120 LABELS tools)
+  endforeach()
+endif()
