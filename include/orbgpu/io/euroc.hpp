@@ -100,14 +100,16 @@ class EurocSequence {
   bool has_imu() const;
   bool has_ground_truth() const;
 
-  /// Frames of camera 0 or 1 in file order (timestamps strictly increasing).
+  /// Frames of camera 0 or 1 in file order (timestamps strictly increasing). Throws
+  /// DatasetError for camera 1 of a monocular sequence, std::invalid_argument otherwise.
   const std::vector<ImageFrame>& frames(int camera = 0) const;
 
   /// Pairs cam0/cam1 frames whose timestamps differ by at most `tolerance_ns`;
   /// unmatched frames are skipped. Empty for a monocular sequence.
   std::vector<StereoFrame> stereo_pairs(std::int64_t tolerance_ns = 0) const;
 
-  /// Decodes frame `index` of `camera` as CV_8UC1; throws DatasetError naming the file.
+  /// Decodes frame `index` of `camera` as CV_8UC1; throws DatasetError naming the file
+  /// if it is missing or corrupt, std::out_of_range for a bad index.
   cv::Mat load_image(int camera, std::size_t index) const;
 
   /// Throws DatasetError for the first listed image file that does not exist.

@@ -1,0 +1,17 @@
+# EuRoC/ASL sequence reader shared by the tools, benchmarks and tests.
+if(NOT DEFINED ORBGPU_SOURCE_DIR)
+  get_filename_component(ORBGPU_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+endif()
+
+add_library(orbgpu_io STATIC
+  csv_table.cpp
+  dataset_error.cpp
+  euroc_csv.cpp
+  euroc_sequence.cpp
+  image_loading.cpp
+  sensor_calibration.cpp
+  sensor_yaml.cpp)
+target_include_directories(orbgpu_io PUBLIC ${ORBGPU_SOURCE_DIR}/include)
+target_link_libraries(orbgpu_io PUBLIC ${OpenCV_LIBS})
+target_compile_features(orbgpu_io PUBLIC cxx_std_17)
+set_target_properties(orbgpu_io PROPERTIES POSITION_INDEPENDENT_CODE ON)

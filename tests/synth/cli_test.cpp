@@ -1,0 +1,91 @@
+// orbgpu-synth command line: help, success and exit code 2 on bad input.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "orbgpu/io/euroc.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using orbgpu::synth::testing::TempDir;
+
+int run_synth(const std::string& arguments, const fs::path& log) {
+  const std::string command = std::string("'") + ORBGPU_SYNTH_EXE + "' " + arguments + " > '" +
+                              log.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string read_file(const fs::path& file) {
+  std::ifstream in(file);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(SynthCli, HelpDocumentsAllOptions) {
+  const TempDir dir;
+  ASSERT_EQ(run_synth("--help", dir.path() / "log"), 0);
+  const std::string help = read_file(dir.path() / "log");
+  for (const char* option : {"--out", "--duration", "--seed", "--preset", "--width", "--height",
+                             "--rate", "--imu-rate", "--noise", "--no-blur", "--cameras"}) {
+    EXPECT_NE(help.find(option), std::string::npos) << option;
+  }
+}
+
+TEST(SynthCli, WritesAMonocularSequence) {
+  const TempDir dir;
+  const fs::path out = dir.path() / "seq";
+  ASSERT_EQ(run_synth("--out '" + out.string() +
+                          "' --duration 0.25 --preset loop --cameras 1 --width 160 --height 120"
+                          " --rate 10 --imu-rate 100 --noise 0 --no-blur",
+                      dir.path() / "log"),
+            0)
+      << read_file(dir.path() / "log");
+  const orbgpu::io::EurocSequence sequence(out);
+  EXPECT_FALSE(sequence.has_stereo());
+  EXPECT_EQ(sequence.frames().size(), 3u);
+  EXPECT_EQ(sequence.load_image(0, 2).cols, 160);
+  EXPECT_EQ(sequence.imu().size(), 26u);
+  // A second run refuses to clobber the output unless asked to.
+  EXPECT_EQ(run_synth("--out '" + out.string() + "' --duration 0.25", dir.path() / "log"), 2);
+  EXPECT_NE(read_file(dir.path() / "log").find("--overwrite"), std::string::npos);
+}
+
+TEST(SynthCli, BadValuesExitWithCodeTwoAndAMessage) {
+  const TempDir dir;
+  const fs::path log = dir.path() / "log";
+  const std::string out = "--out '" + (dir.path() / "seq").string() + "' ";
+  const struct {
+    std::string arguments, message;
+  } cases[] = {
+      {out + "--duration 0", "duration"},
+      {out + "--duration -3", "duration"},
+      {out + "--preset spaceship", "spaceship"},
+      {out + "--cameras 3", "cameras"},
+      {out + "--rate 0", "rate"},
+      {out + "--noise -1", "noise"},
+      {out + "--width abc", "width"},
+      {"--duration 1", "out"},
+      {out + "--bogus", "bogus"},
+  };
+  for (const auto& c : cases) {
+    EXPECT_EQ(run_synth(c.arguments, log), 2) << c.arguments;
+    const std::string output = read_file(log);
+    EXPECT_NE(output.find("error"), std::string::npos) << output;
+    EXPECT_NE(output.find(c.message), std::string::npos) << c.arguments << ": " << output;
+  }
+
+  // A regular file where a directory must go: the output is unwritable.
+  const fs::path file = dir.path() / "plain_file";
+  std::ofstream(file) << "x";
+  EXPECT_EQ(run_synth("--out '" + (file / "seq").string() + "' --duration 0.1", log), 2);
+  EXPECT_NE(read_file(log).find("cannot create output directory"), std::string::npos)
+      << read_file(log);
+}
+
+}  // namespace

@@ -1,0 +1,35 @@
+# orbgpu-synth: synthetic EuRoC/ASL sequences (renderer, trajectories, IMU) and its CLI.
+if(NOT DEFINED ORBGPU_SOURCE_DIR)
+  get_filename_component(ORBGPU_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+endif()
+if(NOT TARGET Eigen3::Eigen)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+endif()
+if(NOT TARGET CLI11::CLI11)
+  find_package(CLI11 CONFIG REQUIRED)
+endif()
+
+add_library(orbgpu_synth_lib STATIC
+  camera_rig.cpp
+  euroc_writer.cpp
+  image_formation.cpp
+  imu_simulator.cpp
+  random.cpp
+  renderer.cpp
+  scene.cpp
+  sequence_simulator.cpp
+  sequence_writer.cpp
+  synth_config.cpp
+  texture.cpp
+  timeline.cpp
+  trajectory.cpp)
+# Headers are included as "synth/<name>.hpp".
+target_include_directories(orbgpu_synth_lib PUBLIC ${ORBGPU_SOURCE_DIR}/tools)
+target_link_libraries(orbgpu_synth_lib PUBLIC Eigen3::Eigen ${OpenCV_LIBS})
+find_package(Threads REQUIRED)
+target_link_libraries(orbgpu_synth_lib PRIVATE Threads::Threads)
+target_compile_features(orbgpu_synth_lib PUBLIC cxx_std_17)
+
+add_executable(orbgpu-synth main.cpp)
+target_link_libraries(orbgpu-synth PRIVATE orbgpu_synth_lib CLI11::CLI11)
+set_target_properties(orbgpu-synth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

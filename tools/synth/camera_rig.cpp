@@ -1,0 +1,33 @@
+#include "synth/camera_rig.hpp"
+
+namespace orbgpu::synth {
+
+PinholeCamera PinholeCamera::euroc_like(int width, int height) {
+  const double scale = width / 752.0;
+  PinholeCamera camera;
+  camera.width = width;
+  camera.height = height;
+  camera.fx = 458.0 * scale;
+  camera.fy = 458.0 * scale;
+  camera.cx = 367.0 * scale;
+  camera.cy = 248.0 * (height / 480.0);
+  return camera;
+}
+
+StereoRig StereoRig::euroc_like(int width, int height, double baseline) {
+  StereoRig rig;
+  rig.camera = PinholeCamera::euroc_like(width, height);
+  rig.baseline = baseline;
+  Eigen::Matrix3d body_from_camera;
+  body_from_camera << 0, 0, 1,  //
+      -1, 0, 0,                 //
+      0, -1, 0;
+  rig.body_from_cam0.rotation = body_from_camera;
+  rig.body_from_cam0.translation = {0.05, baseline / 2, 0.0};
+  rig.body_from_cam1.rotation = body_from_camera;
+  rig.body_from_cam1.translation =
+      rig.body_from_cam0.translation + body_from_camera * Eigen::Vector3d(baseline, 0, 0);
+  return rig;
+}
+
+}  // namespace orbgpu::synth

@@ -1,0 +1,51 @@
+#include "synth/synth_config.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace orbgpu::synth {
+namespace {
+
+void require(bool condition, const std::string& message) {
+  if (!condition) throw std::invalid_argument(message);
+}
+
+std::string text(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+void SynthConfig::validate() const {
+  require(!output_dir.empty(), "output directory must not be empty");
+  require(std::isfinite(duration_s) && duration_s > 0,
+          "duration must be positive (got " + text(duration_s) + " s)");
+  require(duration_s <= 24 * 3600.0, "duration must be at most 24 h");
+  require(width >= 32 && width <= 8192, "width must be in [32, 8192] (got " +
+                                            std::to_string(width) + ")");
+  require(height >= 32 && height <= 8192, "height must be in [32, 8192] (got " +
+                                              std::to_string(height) + ")");
+  require(std::isfinite(camera_rate_hz) && camera_rate_hz > 0 && camera_rate_hz <= 1000,
+          "camera rate must be in (0, 1000] Hz (got " + text(camera_rate_hz) + ")");
+  require(std::isfinite(imu_rate_hz) && imu_rate_hz > 0 && imu_rate_hz <= 100000,
+          "IMU rate must be in (0, 100000] Hz (got " + text(imu_rate_hz) + ")");
+  require(cameras == 1 || cameras == 2, "cameras must be 1 or 2 (got " +
+                                            std::to_string(cameras) + ")");
+  require(std::isfinite(noise_sigma) && noise_sigma >= 0 && noise_sigma <= 100,
+          "noise sigma must be in [0, 100] grey levels (got " + text(noise_sigma) + ")");
+  require(std::isfinite(defocus_sigma_px) && defocus_sigma_px >= 0 && defocus_sigma_px <= 10,
+          "defocus sigma must be in [0, 10] pixels");
+  require(std::isfinite(exposure_time_s) && exposure_time_s >= 0 &&
+              exposure_time_s * camera_rate_hz <= 1,
+          "exposure time must be non-negative and shorter than the frame period");
+  require(std::isfinite(exposure_variation) && exposure_variation >= 0 &&
+              exposure_variation < 0.9,
+          "exposure variation must be in [0, 0.9)");
+  require(start_timestamp_ns >= 0, "start timestamp must be non-negative");
+}
+
+}  // namespace orbgpu::synth
