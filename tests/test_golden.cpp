@@ -23,6 +23,10 @@ std::vector<GoldenCase> all_cases() {
   return cases;
 }
 
+void PrintTo(const GoldenCase& c, std::ostream* os) {
+  *os << to_string(c.backend) << " " << c.folder << "/" << c.name;
+}
+
 class GoldenDump : public ::testing::TestWithParam<GoldenCase> {};
 
 TEST_P(GoldenDump, ByteIdentical) {

@@ -29,15 +29,22 @@ ORBGPU_HD inline int fast_score(const std::uint8_t* p, int pitch) {
   const int centre = p[0];
   int d[16];
   for (int k = 0; k < 16; ++k) d[k] = centre - p[fast_ring_dy(k) * pitch + fast_ring_dx(k)];
-  int best = -1000;
+  int best = -256;
+  // The outer loop stays rolled on the device: with the first, fully unrolled min/max form, the
+  // sm_90 build of CUDA 13.0 gave max|d| - 1 on an H200 although its PTX was right
+  // (tests/cuda/test_arith_on_device.cpp keeps that form as a check).
+#if defined(__CUDA_ARCH__)
+#pragma unroll 1
+#endif
   for (int s = 0; s < 16; ++s) {
-    int lo = 1000, hi = -1000;
-    for (int j = 0; j < 9; ++j) {
+    int lo = d[s], hi = d[s];
+    for (int j = 1; j < 9; ++j) {
       const int v = d[(s + j) & 15];
-      lo = imin(lo, v);
-      hi = imax(hi, v);
+      if (v < lo) lo = v;
+      if (v > hi) hi = v;
     }
-    best = imax(best, imax(lo, -hi));
+    if (lo > best) best = lo;
+    if (-hi > best) best = -hi;
   }
   return best - 1;
 }

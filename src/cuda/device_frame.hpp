@@ -1,0 +1,56 @@
+#pragma once
+// Device pointers of one frame's buffers, passed by value to every kernel.
+#include <cstdint>
+
+#include "frame_plan.hpp"
+#include "orbgpu/arith/brief.hpp"
+#include "orbgpu/arith/octree.hpp"
+
+namespace orbgpu::cuda {
+
+struct DeviceFrame {
+  int images, nlevels, n_levels, n_cells;
+  const DeviceLevel* levels;
+  const DeviceCell* cells;
+  const arith::ResizeXTap* xtaps;
+  const arith::ResizeYTap* ytaps;
+  const FrameParams* params;       // at the start of the image arena
+  std::uint8_t* image_arena;
+  std::uint8_t* blurred;
+  std::int16_t* scores;
+  arith::Candidate* slots;         // per-cell survivors
+  int* cell_counts;
+  int* cell_thresholds;            // the threshold each cell used (diagnostics)
+  arith::Candidate* candidates;    // per-level gathered candidate lists
+  arith::OctreeNode* nodes;
+  int* free_nodes;
+  int* keys;
+  int* scratch;
+  int* selected;
+  arith::OctreeExpansion* expand;
+  arith::OctreeExpansion* pending;
+  arith::Candidate* keypoints;     // per-level kept keypoints, level coordinates
+  int* level_counts;
+  int* output_slots;
+  std::uint8_t* output;
+  long long out_header[kMaxImages], out_keypoints[kMaxImages], out_descriptors[kMaxImages];
+  int out_capacity[kMaxImages];
+  int ini_threshold, min_threshold;
+  arith::OffsetRounding rounding;
+};
+
+// Error codes a kernel can raise in OutHeader::pad[0] (all would be orbgpu bugs).
+enum KernelError : int { kNoError = 0, kKeypointCapacity = 1, kCellCapacity = 2 };
+
+// Launchers, in pipeline order; all queue work on `stream` only.
+void launch_resize_level(const DeviceFrame& f, const FramePlan& plan, int level, cudaStream_t stream);
+void launch_fast_scores(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);
+void launch_fast_cells(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);
+void launch_octree(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);
+void launch_blur(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);
+void launch_output_slots(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);
+void launch_describe(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);
+// Copies the BRIEF pattern to the current device (once per device).
+void upload_brief_pattern();
+
+}  // namespace orbgpu::cuda

@@ -1,0 +1,96 @@
+#pragma once
+// The fixed-size layout of one frame (one image or a stereo pair) on the device: level
+// geometry, resize taps, FAST cells and the capacity of every buffer. Computed on the host
+// once per image size; the kernels read it from device memory.
+#include <cstdint>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "orbgpu/arith/cell_grid.hpp"
+#include "orbgpu/arith/octree.hpp"
+#include "orbgpu/arith/resize.hpp"
+#include "orbgpu/extractor_config.hpp"
+#include "orbgpu/scale_tables.hpp"
+
+namespace orbgpu::cuda {
+
+inline constexpr int kMaxImages = 2;
+
+// One pyramid level of one image. Offsets are element indices into the named arena.
+struct DeviceLevel {
+  int image, level;
+  int w, h;                  // pitch = w
+  long long pixels;          // image arena (bytes)
+  long long blurred;         // blurred arena (bytes)
+  long long scores;          // score arena (int16)
+  int prev;                  // table index of the level this one is resized from, -1 for level 0
+  int resize_kind;           // arith::ResizeKind
+  int xtaps, ytaps;          // offsets into the tap tables
+  arith::CellGrid grid;
+  int first_cell, n_cells;   // range in the cell table
+  int candidates, candidate_capacity;  // candidate arena (cell slots and the gathered list)
+  int nodes, node_capacity;            // octree node pool and free list
+  int expansions, expansion_capacity;  // octree expansion lists
+  int keypoints, keypoint_capacity;    // per-level keypoint arena
+  int target;                // quadtree budget N[l]
+  float scale;               // s[l]
+  float size;                // keypoint size trunc(31 * s[l])
+};
+
+// One FAST cell: the tested zone in level coordinates and where its survivors go.
+struct DeviceCell {
+  int level;                 // table index
+  arith::PixelZone zone;
+  int slot, slot_capacity;   // in the candidate arena
+};
+
+// Per-frame inputs uploaded with the image bytes.
+struct FrameParams {
+  int lap_begin[kMaxImages];
+  int lap_end[kMaxImages];
+};
+
+// A finished keypoint as the host receives it.
+struct OutKeypoint {
+  float x, y, size, angle, response;
+  int octave;
+};
+
+struct OutHeader {
+  int count, mono;
+  int pad[2];
+};
+
+struct FramePlan {
+  int images = 0;
+  int nlevels = 0;
+  std::vector<cv::Size> sizes;
+  std::vector<DeviceLevel> levels;     // image-major: index = image * nlevels + level
+  std::vector<DeviceCell> cells;
+  std::vector<arith::ResizeXTap> xtaps;
+  std::vector<arith::ResizeYTap> ytaps;
+
+  // Arena sizes.
+  long long input_bytes = 0;           // params + level-0 images (the per-frame upload)
+  long long image_bytes = 0;           // input + upper levels
+  long long blurred_bytes = 0;
+  long long score_count = 0;
+  int candidate_count = 0, node_count = 0, expansion_count = 0, keypoint_count = 0;
+  int max_w = 0, max_h = 0;
+
+  // Output (the per-frame download): per image a header, keypoints and descriptors.
+  std::vector<long long> out_header, out_keypoints, out_descriptors;  // byte offsets
+  std::vector<int> out_capacity;
+  long long output_bytes = 0;
+
+  const DeviceLevel& level(int image, int l) const { return levels[image * nlevels + l]; }
+};
+
+// Byte offset of level 0 of image i inside the input upload.
+inline constexpr long long kParamsBytes = 256;
+
+FramePlan make_frame_plan(const ExtractorConfig& config, const ScaleTables& scales,
+                          const std::vector<cv::Size>& image_sizes);
+
+}  // namespace orbgpu::cuda

@@ -1,0 +1,27 @@
+#pragma once
+// Instrumentation of the Cuda pipeline for benchmarks and tests (not part of the public API):
+// per-stage device times, and the intermediate buffers of the last frame.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "orbgpu/arith/octree.hpp"
+#include "orbgpu/cuda_extractor.hpp"
+
+namespace orbgpu {
+
+// Device times of one frame's stages, measured with CUDA events around each stage of the
+// pipeline launched without the graph.
+std::vector<std::pair<std::string, float>> profile_stages(CudaExtractor& ex,
+                                                          const std::vector<cv::Mat>& images,
+                                                          const std::vector<LappingArea>& laps);
+
+// The last frame's intermediate results, per level of image 0.
+struct PipelineSnapshot {
+  std::vector<cv::Mat> scores;                              // CV_16S FAST score maps
+  std::vector<std::vector<arith::Candidate>> candidates;    // gathered, in quadtree input order
+  std::vector<std::vector<arith::Candidate>> keypoints;     // kept by the quadtree, level pixels
+};
+PipelineSnapshot snapshot_pipeline(const CudaExtractor& ex);
+
+}  // namespace orbgpu

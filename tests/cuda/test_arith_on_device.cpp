@@ -1,0 +1,120 @@
+// On a GPU: the shared arithmetic gives the same bits in kernels as on the host.
+#include <cstring>
+#include <random>
+
+#include "arith_on_device.hpp"
+#include "cuda_test_support.hpp"
+#include "orbgpu/arith/brief_pattern.hpp"
+#include "orbgpu/arith/fast.hpp"
+#include "orbgpu/arith/orientation.hpp"
+
+namespace orbgpu::test {
+namespace {
+
+bool same_bits(float a, float b) { return std::memcmp(&a, &b, 4) == 0; }
+
+TEST(ArithOnDevice, FastAtan2) {
+  ORBGPU_REQUIRE_GPU();
+  std::mt19937 rng(1);
+  std::uniform_int_distribution<int> moment(-624240, 624240);
+  std::vector<float> y, x;
+  for (int i = 0; i < 1 << 20; ++i) {
+    y.push_back(static_cast<float>(moment(rng)));
+    x.push_back(static_cast<float>(moment(rng)));
+  }
+  for (float a : {0.f, 1.f, -1.f, 624240.f}) for (float b : {0.f, 1.f, -1.f, -624240.f}) { y.push_back(a); x.push_back(b); }
+  const std::vector<float> d = device_fast_atan2(y, x);
+  int mismatches = 0;
+  for (size_t i = 0; i < y.size(); ++i) mismatches += !same_bits(d[i], arith::fast_atan2_deg(y[i], x[i]));
+  EXPECT_EQ(mismatches, 0);
+}
+
+TEST(ArithOnDevice, SinCosAndRadiansOverEveryDegreeStep) {
+  ORBGPU_REQUIRE_GPU();
+  std::vector<float> degrees;
+  // Every 97th binary32 value in [0, 360) plus the integers.
+  for (std::uint32_t bits = 0; ; bits += 97) {
+    float f;
+    std::memcpy(&f, &bits, 4);
+    if (!(f < 360.f)) break;
+    degrees.push_back(f);
+  }
+  for (int i = 0; i < 360; ++i) degrees.push_back(static_cast<float>(i));
+  const std::vector<float> rad = device_degrees_to_radians(degrees);
+  const std::vector<arith::SinCos> sc = device_sincos(rad);
+  int mismatches = 0;
+  for (size_t i = 0; i < degrees.size(); ++i) {
+    const float r = arith::degrees_to_radians(degrees[i]);
+    const arith::SinCos h = arith::glibc_sincosf(r);
+    mismatches += !same_bits(rad[i], r) || !same_bits(sc[i].sin, h.sin) || !same_bits(sc[i].cos, h.cos);
+  }
+  EXPECT_EQ(mismatches, 0) << "of " << degrees.size();
+}
+
+TEST(ArithOnDevice, RotatedPatternBothRoundings) {
+  ORBGPU_REQUIRE_GPU();
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<float> angle(0.f, 360.f);
+  std::vector<float> c, s;
+  for (int i = 0; i < 4096; ++i) {
+    const arith::SinCos v = arith::glibc_sincosf(arith::degrees_to_radians(angle(rng)));
+    c.push_back(v.cos);
+    s.push_back(v.sin);
+  }
+  for (arith::OffsetRounding r : {arith::OffsetRounding::Separate, arith::OffsetRounding::Fused}) {
+    const std::vector<arith::RotatedOffset> d = device_rotated_pattern(c, s, r);
+    int mismatches = 0;
+    for (size_t i = 0; i < c.size(); ++i)
+      for (int m = 0; m < 512; ++m) {
+        const arith::RotatedOffset h = arith::rotate_offset(arith::kBriefPattern[2 * m], arith::kBriefPattern[2 * m + 1], c[i], s[i], r);
+        mismatches += h.row != d[i * 512 + m].row || h.col != d[i * 512 + m].col;
+      }
+    EXPECT_EQ(mismatches, 0) << static_cast<int>(r);
+  }
+}
+
+TEST(ArithOnDevice, FastScoreEveryPixel) {
+  ORBGPU_REQUIRE_GPU();
+  for (int variant = 0; variant < 3; ++variant) {
+    int mismatches = 0, first_x = -1, first_y = -1, dev = 0, host = 0;
+    for (int seed = 1; seed <= 3; ++seed) {
+      const cv::Mat img = textured_image(301, 203, seed);
+      const std::vector<std::uint8_t> bytes(img.datastart, img.dataend);
+      const std::vector<int> d = device_fast_scores(bytes, img.cols, img.rows, variant);
+      for (int y = 3; y < img.rows - 3; ++y)
+        for (int x = 3; x < img.cols - 3; ++x) {
+          const int h = arith::fast_score(img.ptr(y) + x, static_cast<int>(img.step));
+          if (h != d[y * img.cols + x] && mismatches++ == 0) {
+            first_x = x;
+            first_y = y;
+            dev = d[y * img.cols + x];
+            host = h;
+          }
+        }
+    }
+    // Variant 0 is what the pipeline uses; the others locate a compiler problem if it fails.
+    EXPECT_EQ(mismatches, 0) << "variant " << variant << ": first at (" << first_x << "," << first_y
+                             << ") device " << dev << " host " << host;
+  }
+}
+
+TEST(ArithOnDevice, ResizeTaps) {
+  ORBGPU_REQUIRE_GPU();
+  std::mt19937 rng(3);
+  for (int i = 0; i < 300; ++i) {
+    const int src = std::uniform_int_distribution<int>(2, 5000)(rng);
+    const int dst = std::uniform_int_distribution<int>(1, src)(rng);
+    const auto dx = device_resize_x_taps(src, dst);
+    const auto dy = device_resize_y_taps(src, dst);
+    const double scale = arith::resize_scale(src, dst);
+    for (int k = 0; k < dst; ++k) {
+      const arith::ResizeXTap hx = arith::resize_x_tap(k, scale, src);
+      const arith::ResizeYTap hy = arith::resize_y_tap(k, scale, src);
+      ASSERT_TRUE(hx.o0 == dx[k].o0 && hx.o1 == dx[k].o1 && hx.w0 == dx[k].w0 && hx.w1 == dx[k].w1) << src << "->" << dst << " x " << k;
+      ASSERT_TRUE(hy.r0 == dy[k].r0 && hy.r1 == dy[k].r1 && hy.w0 == dy[k].w0 && hy.w1 == dy[k].w1) << src << "->" << dst << " y " << k;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace orbgpu::test

@@ -1,0 +1,123 @@
+// On a GPU: stereo batching, asynchronous use, device input, pyramid access, concurrency.
+#include <cuda_runtime.h>
+
+#include <thread>
+
+#include "cuda_test_support.hpp"
+#include "support/golden.hpp"
+#include "orbgpu/cuda_extractor.hpp"
+
+namespace orbgpu::test {
+namespace {
+
+std::string reference_dump(const cv::Mat& img, LappingArea lap, const ExtractorConfig& c = {}) {
+  Extractor ref(c, Backend::Reference);
+  return dump_of(ref.extract(img, lap), img.size());
+}
+
+TEST(CudaApi, StereoPairEqualsTwoReferenceExtractions) {
+  ORBGPU_REQUIRE_GPU();
+  CudaExtractor gpu;
+  for (int i = 0; i < 4; ++i) {
+    const cv::Mat l = textured_image(752, 480, 10 + i), r = textured_image(752, 480, 20 + i);
+    const StereoFeatures s = gpu.extract_stereo(l, r, LappingArea{0, 0}, LappingArea{0, 511});
+    EXPECT_EQ(first_difference(reference_dump(l, {0, 0}), dump_of(s.left, l.size())), "");
+    EXPECT_EQ(first_difference(reference_dump(r, {0, 511}), dump_of(s.right, r.size())), "");
+  }
+  // Different sizes in one pair are allowed.
+  const cv::Mat l = textured_image(640, 480, 3), r = textured_image(500, 333, 4);
+  const StereoFeatures s = gpu.extract_stereo(l, r);
+  EXPECT_EQ(first_difference(reference_dump(l, {}), dump_of(s.left, l.size())), "");
+  EXPECT_EQ(first_difference(reference_dump(r, {}), dump_of(s.right, r.size())), "");
+}
+
+TEST(CudaApi, RepeatedRunsAndSizeChangesAreIdentical) {
+  ORBGPU_REQUIRE_GPU();
+  CudaExtractor gpu;
+  const cv::Mat a = textured_image(752, 480, 5), b = textured_image(1241, 376, 6);
+  const std::string da = reference_dump(a, {0, 1000}), db = reference_dump(b, {0, 1000});
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(first_difference(da, dump_of(gpu.extract(a, {0, 1000}), a.size())), "") << i;
+    EXPECT_EQ(first_difference(db, dump_of(gpu.extract(b, {0, 1000}), b.size())), "") << i;
+  }
+}
+
+TEST(CudaApi, AsynchronousSubmitAndCollect) {
+  ORBGPU_REQUIRE_GPU();
+  CudaExtractor gpu;
+  const cv::Mat a = textured_image(752, 480, 7);
+  EXPECT_THROW(gpu.collect(), std::logic_error);
+  gpu.submit(a, {0, 1000});
+  EXPECT_TRUE(gpu.pending());
+  EXPECT_THROW(gpu.submit(a), std::logic_error);
+  EXPECT_THROW(gpu.collect_stereo(), std::logic_error);
+  EXPECT_EQ(first_difference(reference_dump(a, {0, 1000}), dump_of(gpu.collect(), a.size())), "");
+  EXPECT_FALSE(gpu.pending());
+  EXPECT_NE(gpu.stream(), nullptr);
+}
+
+TEST(CudaApi, DeviceMemoryInput) {
+  ORBGPU_REQUIRE_GPU();
+  const cv::Mat a = textured_image(753, 481, 8);
+  std::uint8_t* d = nullptr;
+  size_t pitch = 0;
+  ASSERT_EQ(cudaMallocPitch(reinterpret_cast<void**>(&d), &pitch, a.cols, a.rows), cudaSuccess);
+  ASSERT_EQ(cudaMemcpy2D(d, pitch, a.data, a.step, a.cols, a.rows, cudaMemcpyHostToDevice), cudaSuccess);
+  CudaExtractor gpu;
+  const Features f = gpu.extract(DeviceImage{d, pitch, a.cols, a.rows}, {0, 0});
+  cudaFree(d);
+  EXPECT_EQ(first_difference(reference_dump(a, {0, 0}), dump_of(f, a.size())), "");
+  EXPECT_THROW(gpu.extract(DeviceImage{nullptr, 100, 100, 100}), std::invalid_argument);
+  EXPECT_THROW(gpu.extract(DeviceImage{d, 10, 100, 100}), std::invalid_argument);
+}
+
+TEST(CudaApi, PyramidEqualsTheReferencePyramidIncludingPadding) {
+  ORBGPU_REQUIRE_GPU();
+  const cv::Mat parent = textured_image(800, 600, 9);
+  for (const cv::Mat& img : {parent, parent(cv::Rect(10, 7, 752, 480))}) {
+    Extractor gpu({}, Backend::Cuda), ref({}, Backend::Reference);
+    gpu.extract(img);
+    ref.extract(img);
+    const std::vector<cv::Mat> pg = gpu.pyramid(), pr = ref.pyramid();
+    ASSERT_EQ(pg.size(), pr.size());
+    for (size_t l = 0; l < pg.size(); ++l) {
+      ASSERT_EQ(pg[l].size(), pr[l].size()) << l;
+      cv::Mat g = pg[l], r = pr[l];
+      g.adjustROI(19, 19, 19, 19);
+      r.adjustROI(19, 19, 19, 19);
+      EXPECT_EQ(cv::norm(g, r, cv::NORM_INF), 0.0) << "level " << l;
+    }
+  }
+}
+
+TEST(CudaApi, TwoExtractorsOnTwoThreadsMatchOne) {
+  ORBGPU_REQUIRE_GPU();
+  std::vector<cv::Mat> frames;
+  for (int i = 0; i < 6; ++i) frames.push_back(textured_image(752, 480, 30 + i));
+  std::vector<std::string> expected;
+  for (const cv::Mat& f : frames) expected.push_back(reference_dump(f, {0, 0}));
+  std::vector<std::string> got[2];
+  auto work = [&](int t) {
+    CudaExtractor gpu;
+    for (int rep = 0; rep < 3; ++rep)
+      for (const cv::Mat& f : frames) got[t].push_back(dump_of(gpu.extract(f, {0, 0}), f.size()));
+  };
+  std::thread t0(work, 0), t1(work, 1);
+  t0.join();
+  t1.join();
+  for (int t = 0; t < 2; ++t)
+    for (size_t i = 0; i < got[t].size(); ++i) EXPECT_EQ(first_difference(expected[i % frames.size()], got[t][i]), "") << t << " " << i;
+}
+
+TEST(CudaApi, BadDeviceIndexIsACudaError) {
+  ORBGPU_REQUIRE_GPU();
+  EXPECT_THROW(CudaExtractor({}, 999), CudaError);
+}
+
+TEST(CudaApi, NoDeviceIsAClearErrorInsteadOfACrash) {
+  if (cuda_available()) GTEST_SKIP() << "a CUDA device is present";
+  EXPECT_THROW(CudaExtractor{}, CudaError);
+}
+
+}  // namespace
+}  // namespace orbgpu::test
