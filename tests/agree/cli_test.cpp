@@ -1,0 +1,338 @@
+// orbgpu-agree end to end: EuRoC, folder and video inputs, --against dumps, skipped frames and
+// bad input. CPU backends only unless a CUDA device is present.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "orbgpu/extractor.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+#ifdef ORBGPU_SYNTH_EXE
+constexpr const char* kSynthExe = ORBGPU_SYNTH_EXE;
+#else
+constexpr const char* kSynthExe = "";
+#endif
+
+const fs::path kImageDir = ORBGPU_TEST_IMAGE_DIR;
+
+class TempDir {
+ public:
+  explicit TempDir(const std::string& tag) {
+    static std::atomic<int> counter{0};
+    path_ = fs::temp_directory_path() /
+            ("orbgpu_agree_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+struct Result {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+Result run(const std::string& exe, const std::string& arguments, const fs::path& log) {
+  const std::string command = "'" + exe + "' " + arguments + " > '" + log.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(log)};
+}
+
+std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+
+json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  return json::parse(in);
+}
+
+// One small stereo sequence shared by the EuRoC tests.
+class AgreeCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    if (std::string(kSynthExe).empty()) return;
+    workspace_ = new TempDir("suite");
+    const fs::path sequence = workspace_->path() / "seq";
+    const Result synth = run(kSynthExe,
+                             "--out " + quoted(sequence) +
+                                 " --duration 0.5 --seed 11 --preset handheld --cameras 2 --width 376 --height 240",
+                             workspace_->path() / "synth.log");
+    if (synth.status == 0) sequence_ = sequence;
+  }
+  static void TearDownTestSuite() {
+    delete workspace_;
+    workspace_ = nullptr;
+  }
+
+  void SetUp() override { dir_ = std::make_unique<TempDir>("case"); }
+
+  const fs::path& sequence() {
+    if (sequence_.empty()) ADD_FAILURE() << "orbgpu-synth could not generate the test sequence";
+    return sequence_;
+  }
+  bool have_synth() const { return !std::string(kSynthExe).empty(); }
+  fs::path dir() const { return dir_->path(); }
+
+  Result agree(const std::string& arguments) { return run(ORBGPU_AGREE_EXE, arguments, dir() / "agree.log"); }
+  Result extract(const std::string& arguments) { return run(ORBGPU_EXTRACT_EXE, arguments, dir() / "extract.log"); }
+
+  fs::path copy_doc_images() {
+    const fs::path folder = dir() / "images";
+    fs::create_directories(folder);
+    for (const char* name : {"box.png", "graf1.png", "left01.jpg"}) fs::copy_file(kImageDir / name, folder / name);
+    return folder;
+  }
+
+  static void expect_full_agreement(const json& report) {
+    const json& total = report.at("total");
+    EXPECT_DOUBLE_EQ(total.at("identical_row_rate").get<double>(), 1.0);
+    EXPECT_DOUBLE_EQ(total.at("exact_same_index_rate").get<double>(), 1.0);
+    EXPECT_DOUBLE_EQ(total.at("exact_matched_rate").get<double>(), 1.0);
+    EXPECT_DOUBLE_EQ(total.at("bit_agreement").get<double>(), 1.0);
+    EXPECT_DOUBLE_EQ(total.at("identical_descriptor_rate").get<double>(), 1.0);
+    EXPECT_TRUE(total.at("identical").get<bool>());
+    EXPECT_GT(total.at("reference_count").get<int>(), 0);
+  }
+
+  static TempDir* workspace_;
+  static fs::path sequence_;
+  std::unique_ptr<TempDir> dir_;
+};
+
+TempDir* AgreeCli::workspace_ = nullptr;
+fs::path AgreeCli::sequence_;
+
+TEST_F(AgreeCli, EurocStereoSequenceAgreesWithReportAndFigures) {
+  if (!have_synth()) GTEST_SKIP() << "built without orbgpu-synth";
+  const fs::path out = dir() / "report";
+  const Result r = agree(quoted(sequence()) + " --camera both --backends portable reference --json " +
+                         quoted(dir() / "a.json") + " --out-dir " + quoted(out) + " --require 100");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("bit-identical"), std::string::npos) << r.output;
+  const json report = read_json(dir() / "a.json");
+  expect_full_agreement(report);
+  EXPECT_EQ(report.at("frames_compared").get<int>(), 20);  // 10 stereo pairs
+  EXPECT_EQ(report.at("frames").at(1).at("name").get<std::string>().rfind("cam1/", 0), 0u);
+  EXPECT_EQ(report.at("total").at("hamming_histogram").size(), 257u);
+  EXPECT_TRUE(report.at("passed").get<bool>());
+  for (const char* file : {"report.md", "agreement.png", "overlay.png"})
+    EXPECT_GT(fs::file_size(out / file), 1000u) << file;
+  const std::string markdown = read_text(out / "report.md");
+  EXPECT_NE(markdown.find("94.7%"), std::string::npos);
+  EXPECT_NE(markdown.find("agreement.png"), std::string::npos);
+}
+
+TEST_F(AgreeCli, EurocFrameSelection) {
+  if (!have_synth()) GTEST_SKIP() << "built without orbgpu-synth";
+  const Result r = agree(quoted(sequence()) + " --camera 1 --start 2 --stride 3 --count 2 --backends portable "
+                         "reference --quiet --json " + quoted(dir() / "a.json"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const json report = read_json(dir() / "a.json");
+  ASSERT_EQ(report.at("frames").size(), 2u);
+  std::vector<std::string> stems;
+  for (const auto& entry : fs::directory_iterator(sequence() / "mav0" / "cam1" / "data"))
+    stems.push_back(entry.path().stem().string());
+  std::sort(stems.begin(), stems.end());
+  EXPECT_EQ(report.at("frames").at(0).at("name").get<std::string>(), stems.at(2));
+  EXPECT_EQ(report.at("frames").at(1).at("name").get<std::string>(), stems.at(5));
+}
+
+TEST_F(AgreeCli, EurocAgainstDumpsOfOrbgpuExtract) {
+  if (!have_synth()) GTEST_SKIP() << "built without orbgpu-synth";
+  const fs::path dumps = dir() / "dumps";
+  const Result e = extract(quoted(sequence() / "mav0" / "cam0" / "data") + " --quiet --dump-dir " + quoted(dumps));
+  ASSERT_EQ(e.status, 0) << e.output;
+  const Result r = agree(quoted(sequence()) + " --backend portable --against " + quoted(dumps) + " --json " +
+                         quoted(dir() / "a.json") + " --require 100");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const json report = read_json(dir() / "a.json");
+  expect_full_agreement(report);
+  EXPECT_EQ(report.at("frames_compared").get<int>(), 10);
+}
+
+TEST_F(AgreeCli, ImageFolderAgrees) {
+  const fs::path folder = copy_doc_images();
+  const fs::path out = dir() / "report";
+  const Result r = agree(quoted(folder) + " --backends portable reference --json " + quoted(dir() / "a.json") +
+                         " --out-dir " + quoted(out));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const json report = read_json(dir() / "a.json");
+  expect_full_agreement(report);
+  ASSERT_EQ(report.at("frames_compared").get<int>(), 3);
+  EXPECT_EQ(report.at("frames").at(0).at("name").get<std::string>(), "box.png");
+  for (const char* file : {"report.md", "agreement.png", "overlay.png"}) EXPECT_TRUE(fs::exists(out / file)) << file;
+}
+
+TEST_F(AgreeCli, VideoAgrees) {
+  const fs::path out = dir() / "report";
+  const Result r = agree(quoted(kImageDir / "vtest.avi") + " --count 5 --backends portable reference --json " +
+                         quoted(dir() / "a.json") + " --out-dir " + quoted(out));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const json report = read_json(dir() / "a.json");
+  expect_full_agreement(report);
+  ASSERT_EQ(report.at("frames_compared").get<int>(), 5);
+  EXPECT_EQ(report.at("frames").at(4).at("name").get<std::string>(), "frame_000004");
+  for (const char* file : {"report.md", "agreement.png", "overlay.png"}) EXPECT_TRUE(fs::exists(out / file)) << file;
+}
+
+TEST_F(AgreeCli, AgainstDumpsFindsOneAlteredDescriptor) {
+  const fs::path folder = copy_doc_images();
+  const fs::path dumps = dir() / "dumps";
+  const Result e = extract(quoted(folder) + " --quiet --dump-dir " + quoted(dumps));
+  ASSERT_EQ(e.status, 0) << e.output;
+
+  const Result same = agree(quoted(folder) + " --backend portable --against " + quoted(dumps) + " --require 100");
+  EXPECT_EQ(same.status, 0) << same.output;
+
+  // Flip the last hex digit of the first descriptor of graf1's dump.
+  const fs::path graf = dumps / "graf1.tsv";
+  std::string text = read_text(graf);
+  const size_t line_end = text.find('\n', text.find('\n') + 1);
+  ASSERT_NE(line_end, std::string::npos);
+  char& digit = text[line_end - 1];
+  digit = digit == '0' ? '1' : '0';
+  std::ofstream(graf, std::ios::binary) << text;
+
+  const Result r = agree(quoted(folder) + " --backend portable --against " + quoted(dumps) + " --json " +
+                         quoted(dir() / "a.json") + " --require 100");
+  EXPECT_EQ(r.status, 3) << r.output;
+  const json report = read_json(dir() / "a.json");
+  const json& total = report.at("total");
+  EXPECT_LT(total.at("identical_row_rate").get<double>(), 1.0);
+  EXPECT_LT(total.at("identical_descriptor_rate").get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(total.at("exact_matched_rate").get<double>(), 1.0);
+  EXPECT_EQ(total.at("mismatch_count").get<int>(), 1);
+  EXPECT_EQ(total.at("mismatches").at(0).at("kind").get<std::string>(), "descriptor");
+  EXPECT_EQ(total.at("mismatches").at(0).at("frame").get<std::string>(), "graf1.png");
+  EXPECT_FALSE(report.at("passed").get<bool>());
+}
+
+TEST_F(AgreeCli, SkipsUnreadableFramesAndListsThem) {
+  if (!have_synth()) GTEST_SKIP() << "built without orbgpu-synth";
+  const fs::path copy = dir() / "seq";
+  fs::copy(sequence(), copy, fs::copy_options::recursive);
+  std::vector<fs::path> images;
+  for (const auto& entry : fs::directory_iterator(copy / "mav0" / "cam0" / "data")) images.push_back(entry.path());
+  std::sort(images.begin(), images.end());
+  std::ofstream(images.at(1), std::ios::binary) << "not a png";
+  fs::remove(images.at(3));
+
+  const fs::path out = dir() / "report";
+  const Result r = agree(quoted(copy) + " --backends portable reference --json " + quoted(dir() / "a.json") +
+                         " --out-dir " + quoted(out));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const json report = read_json(dir() / "a.json");
+  expect_full_agreement(report);
+  EXPECT_EQ(report.at("frames_compared").get<int>(), 8);
+  ASSERT_EQ(report.at("skipped").size(), 2u);
+  EXPECT_EQ(report.at("skipped").at(0).at("name").get<std::string>(), images.at(1).stem().string());
+  EXPECT_NE(report.at("skipped").at(0).at("reason").get<std::string>().find(images.at(1).string()), std::string::npos);
+  EXPECT_NE(report.at("skipped").at(1).at("reason").get<std::string>().find("not found"), std::string::npos);
+  EXPECT_NE(read_text(out / "report.md").find(images.at(3).stem().string()), std::string::npos);
+}
+
+TEST_F(AgreeCli, FailsWhenNothingCanBeCompared) {
+  const fs::path folder = dir() / "broken";
+  fs::create_directories(folder);
+  std::ofstream(folder / "a.png", std::ios::binary) << "garbage";
+  const Result r = agree(quoted(folder) + " --backends portable reference");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("orbgpu-agree: error: no frame could be compared"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("a.png"), std::string::npos) << r.output;
+}
+
+TEST_F(AgreeCli, MismatchedDumpSizeIsSkippedNamingTheFile) {
+  const fs::path folder = copy_doc_images();
+  const fs::path dumps = dir() / "dumps";
+  ASSERT_EQ(extract(quoted(folder) + " --quiet --dump-dir " + quoted(dumps)).status, 0);
+  fs::copy_file(dumps / "box.tsv", dumps / "graf1.tsv", fs::copy_options::overwrite_existing);
+  const Result r = agree(quoted(folder) + " --backend portable --against " + quoted(dumps) + " --json " +
+                         quoted(dir() / "a.json"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const json report = read_json(dir() / "a.json");
+  ASSERT_EQ(report.at("skipped").size(), 1u);
+  const std::string reason = report.at("skipped").at(0).at("reason").get<std::string>();
+  EXPECT_NE(reason.find("graf1.tsv"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("is of a"), std::string::npos) << reason;
+}
+
+TEST_F(AgreeCli, UnreadableCsvIsAnErrorNamingTheFile) {
+  if (!have_synth()) GTEST_SKIP() << "built without orbgpu-synth";
+  const fs::path copy = dir() / "seq";
+  fs::copy(sequence(), copy, fs::copy_options::recursive);
+  const fs::path csv = copy / "mav0" / "cam0" / "data.csv";
+  std::ofstream(csv, std::ios::app) << "this is,not,a row\n";
+  const Result r = agree(quoted(copy) + " --backends portable reference");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("orbgpu-agree: error:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(csv.string()), std::string::npos) << r.output;
+}
+
+TEST_F(AgreeCli, SettingsSizeMismatchWarns) {
+  const fs::path folder = copy_doc_images();
+  const fs::path settings = dir() / "settings.yaml";
+  std::ofstream(settings) << "%YAML:1.0\nCamera.width: 752\nCamera.height: 480\nORBextractor.nFeatures: 500\n";
+  const Result r = agree(quoted(folder) + " --count 1 --backends portable reference --settings " + quoted(settings) +
+                         " --json " + quoted(dir() / "a.json"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("warning"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("752x480"), std::string::npos) << r.output;
+  EXPECT_EQ(read_json(dir() / "a.json").at("config").at("nfeatures").get<int>(), 500);
+}
+
+TEST_F(AgreeCli, BadUsage) {
+  EXPECT_EQ(agree(quoted(dir() / "nothing_here")).status, 2);
+  EXPECT_EQ(agree(quoted(kImageDir / "vtest.avi") + " --backends portable").status, 2);
+  EXPECT_EQ(agree(quoted(kImageDir / "vtest.avi") + " --backends portable nonsense").status, 2);
+  EXPECT_EQ(agree(quoted(kImageDir / "vtest.avi") + " --stride 0").status, 2);
+  EXPECT_EQ(agree(quoted(kImageDir / "vtest.avi") + " --camera both").status, 2);
+  EXPECT_EQ(agree(quoted(kImageDir / "vtest.avi") + " --backend portable").status, 2);  // needs --against
+  const Result help = agree("--help");
+  EXPECT_EQ(help.status, 0);
+  for (const char* option : {"--camera", "--start", "--count", "--stride", "--backends", "--backend", "--against",
+                             "--settings", "--json", "--out-dir", "--require", "--quiet", "--lapping"})
+    EXPECT_NE(help.output.find(option), std::string::npos) << option;
+}
+
+TEST_F(AgreeCli, Cuda) {
+  const fs::path folder = copy_doc_images();
+  const Result r = agree(quoted(folder) + " --backends cuda reference --json " + quoted(dir() / "a.json"));
+  if (!orbgpu::cuda_available()) {
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.output.find("orbgpu-agree: error: the cuda backend needs a CUDA device"), std::string::npos)
+        << r.output;
+    GTEST_SKIP() << "no CUDA device: checked the error only";
+  }
+  ASSERT_EQ(r.status, 0) << r.output;
+  expect_full_agreement(read_json(dir() / "a.json"));
+}
+
+}  // namespace

@@ -1,0 +1,37 @@
+# orbgpu_agree: comparison of two extraction results (src/agree), and the orbgpu-agree tool.
+if(NOT TARGET CLI11::CLI11)
+  find_package(CLI11 CONFIG REQUIRED)
+endif()
+find_package(nlohmann_json CONFIG REQUIRED)
+if(NOT TARGET orbgpu_io)  # built by src/io only with ORBGPU_BUILD_SYNTH
+  add_subdirectory(${PROJECT_SOURCE_DIR}/src/io ${CMAKE_CURRENT_BINARY_DIR}/io)
+endif()
+
+file(GLOB ORBGPU_AGREE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/agree/*.cpp)
+add_library(orbgpu_agree STATIC ${ORBGPU_AGREE_SOURCES})
+add_library(orbgpu::agree ALIAS orbgpu_agree)
+target_link_libraries(orbgpu_agree PUBLIC orbgpu)
+target_compile_options(orbgpu_agree PRIVATE -Wall -Wextra)
+
+add_executable(orbgpu-agree
+  main.cpp
+  agree_options.cpp
+  agreement_plot.cpp
+  backend_side.cpp
+  comparison_run.cpp
+  dump_side.cpp
+  euroc_frames.cpp
+  image_files.cpp
+  image_frames.cpp
+  json_report.cpp
+  markdown_report.cpp
+  open_frame_source.cpp
+  overlay_figure.cpp
+  percent_text.cpp
+  progress_bar.cpp
+  summary_table.cpp
+  video_frames.cpp)
+target_link_libraries(orbgpu-agree PRIVATE orbgpu_agree orbgpu_io opencv_imgcodecs opencv_videoio
+                      CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(orbgpu-agree PRIVATE -Wall -Wextra)
+set_target_properties(orbgpu-agree PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -1,0 +1,57 @@
+#include "comparison_run.hpp"
+
+#include <utility>
+
+#include "progress_bar.hpp"
+
+namespace orbgpu::agree {
+namespace {
+
+std::string size_text(cv::Size size) { return std::to_string(size.width) + "x" + std::to_string(size.height); }
+
+}  // namespace
+
+ComparisonRun run_comparison(FrameSource& source, FeatureSide& reference, FeatureSide& candidate,
+                             const AgreeOptions& options) {
+  ComparisonRun run{source.description(), source.kind(), reference.label(), candidate.label(),
+                    AgreementAccumulator(options.max_mismatches), std::nullopt, std::nullopt};
+  ProgressBar progress(!options.quiet, source.frame_count());
+  const auto warn = [&](const std::string& message) {
+    if (!options.quiet) progress.print_line("orbgpu-agree: warning: " + message);
+  };
+  CompareOptions compare_options;
+  compare_options.max_mismatches = options.max_mismatches;
+
+  std::size_t frames_done = 0;
+  while (std::optional<InputFrame> frame = source.next()) {
+    const std::vector<SideResult> ref = reference.features(*frame);
+    const std::vector<SideResult> cand = candidate.features(*frame);
+    for (size_t i = 0; i < frame->images.size(); ++i) {
+      const InputImage& image = frame->images[i];
+      const std::string& problem = !image.problem.empty() ? image.problem
+                                   : !ref[i].problem.empty() ? ref[i].problem
+                                                             : cand[i].problem;
+      if (!problem.empty()) {
+        run.accumulator.skip(image.name, problem);
+        warn("skipped " + image.name + ": " + problem);
+        continue;
+      }
+      if (options.settings_image_size && image.gray.size() != *options.settings_image_size && !run.size_warning) {
+        run.size_warning = "frame " + image.name + " is " + size_text(image.gray.size()) + ", but '" +
+                           options.settings_path + "' gives Camera.width x Camera.height = " +
+                           size_text(*options.settings_image_size);
+        warn(*run.size_warning);
+      }
+      const FrameAgreement agreement = compare_features(*ref[i].features, *cand[i].features, compare_options);
+      run.accumulator.add(image.name, agreement);
+      if (!run.overlay || agreement.identical_row_rate() < run.overlay->identical_row_rate)
+        run.overlay = OverlayFrame{image.name, image.gray, *ref[i].features, *cand[i].features,
+                                   agreement.identical_row_rate()};
+    }
+    progress.update(++frames_done, run.accumulator.total().identical_row_rate());
+  }
+  progress.finish();
+  return run;
+}
+
+}  // namespace orbgpu::agree

@@ -1,0 +1,37 @@
+#pragma once
+// The loop of orbgpu-agree: read each frame, get both sides' features, compare them.
+#include <optional>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "agree_options.hpp"
+#include "feature_side.hpp"
+#include "frame_source.hpp"
+#include "orbgpu/agreement.hpp"
+
+namespace orbgpu::agree {
+
+// The frame the overlay figure shows: the least exact one, or the first when all agree.
+struct OverlayFrame {
+  std::string name;
+  cv::Mat gray;
+  Features reference;
+  Features candidate;
+  double identical_row_rate = 1.0;
+};
+
+struct ComparisonRun {
+  std::string source_description;
+  std::string source_kind;
+  std::string reference_label;
+  std::string candidate_label;
+  AgreementAccumulator accumulator;
+  std::optional<OverlayFrame> overlay;
+  std::optional<std::string> size_warning;  // frames that differ from --settings' image size
+};
+
+ComparisonRun run_comparison(FrameSource& source, FeatureSide& reference, FeatureSide& candidate,
+                             const AgreeOptions& options);
+
+}  // namespace orbgpu::agree

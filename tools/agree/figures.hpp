@@ -1,0 +1,20 @@
+#pragma once
+// The PNG figures of --out-dir, drawn with OpenCV's drawing functions.
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "comparison_run.hpp"
+#include "orbgpu/agreement.hpp"
+
+namespace orbgpu::agree {
+
+// Exact-keypoint % (same index) and identical-descriptor % of every compared frame.
+cv::Mat draw_agreement_plot(const std::vector<FrameRecord>& frames, const std::string& title);
+
+// The frame with its keypoints: green where both sides agree exactly (keypoint and
+// descriptor), red where they differ or one side lacks it; circles sized by keypoint size.
+cv::Mat draw_overlay(const OverlayFrame& frame);
+
+}  // namespace orbgpu::agree

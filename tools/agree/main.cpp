@@ -1,0 +1,78 @@
+// orbgpu-agree: how exactly one ORB extractor reproduces another, on your own data (see --help).
+#include <iostream>
+#include <string>
+
+#include <opencv2/core/utils/logger.hpp>
+
+#include "agree_options.hpp"
+#include "comparison_run.hpp"
+#include "feature_side.hpp"
+#include "frame_source.hpp"
+#include "json_report.hpp"
+#include "markdown_report.hpp"
+#include "summary_table.hpp"
+#include "tool_error.hpp"
+
+namespace orbgpu::agree {
+namespace {
+
+std::string first_skip_reasons(const AgreementAccumulator& accumulator) {
+  std::string reasons;
+  const auto& skipped = accumulator.skipped();
+  for (size_t i = 0; i < skipped.size() && i < 3; ++i)
+    reasons += (i == 0 ? "" : "; ") + skipped[i].name + ": " + skipped[i].reason;
+  if (skipped.size() > 3) reasons += "; and " + std::to_string(skipped.size() - 3) + " more";
+  return reasons;
+}
+
+int run(int argc, char** argv) {
+  const std::optional<AgreeOptions> parsed = parse_agree_options(argc, argv);
+  if (!parsed) return kExitSuccess;
+  const AgreeOptions& options = *parsed;
+
+  const std::unique_ptr<FrameSource> source = open_frame_source(options);
+  const std::unique_ptr<FeatureSide> reference = options.against_dir.empty()
+                                                     ? make_backend_side(options.reference, options.config, options.lapping)
+                                                     : make_dump_side(options.against_dir);
+  const std::unique_ptr<FeatureSide> candidate = make_backend_side(options.candidate, options.config, options.lapping);
+
+  const ComparisonRun result = run_comparison(*source, *reference, *candidate, options);
+  if (result.accumulator.frames().empty()) {
+    const std::string why = first_skip_reasons(result.accumulator);
+    usage_error("no frame could be compared" + (why.empty() ? std::string(" (no frames)") : ": " + why));
+  }
+
+  std::cout << summary_table(result, options) << std::flush;
+  if (!options.json_path.empty()) write_json_report(options.json_path, result, options);
+  if (!options.out_dir.empty()) write_report_dir(options.out_dir, result, options);
+
+  if (options.require_percent &&
+      result.accumulator.total().identical_row_rate() * 100.0 < *options.require_percent)
+    return kExitBelowRequired;
+  return kExitSuccess;
+}
+
+// OpenCV's messages end in a newline and may span lines; the error report is one line.
+std::string one_line(std::string message) {
+  for (char& c : message)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!message.empty() && message.back() == ' ') message.pop_back();
+  return message;
+}
+
+}  // namespace
+}  // namespace orbgpu::agree
+
+int main(int argc, char** argv) {
+  using namespace orbgpu::agree;
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);  // errors are ours to report
+  try {
+    return run(argc, argv);
+  } catch (const ToolError& e) {
+    std::cerr << "orbgpu-agree: error: " << one_line(e.what()) << '\n';
+    return e.status();
+  } catch (const std::exception& e) {
+    std::cerr << "orbgpu-agree: error: " << one_line(e.what()) << '\n';
+    return kExitFailed;
+  }
+}
