@@ -2,7 +2,9 @@
 
 #include <cuda_runtime.h>
 
+#include <cstdlib>
 #include <cstring>
+#include <string>
 #include <stdexcept>
 
 #include "../common/input_checks.hpp"
@@ -210,6 +212,9 @@ class CudaExtractor::Impl {
     grow(expand_, plan_.expansion_count);
     grow(pending_list_, plan_.expansion_count);
     grow(keypoints_, plan_.keypoint_count);
+    grow(pass_nodes_, plan_.pass_node_count);
+    grow(pass_ints_, plan_.pass_int_count);
+    grow(pass_best_, plan_.pass_best_count);
     grow(level_counts_, static_cast<long long>(plan_.levels.size()));
     grow(output_slots_, plan_.keypoint_count);
     grow(output_, plan_.output_bytes);
@@ -255,6 +260,9 @@ class CudaExtractor::Impl {
     f.selected = selected_.get();
     f.expand = expand_.get();
     f.pending = pending_list_.get();
+    f.pass_nodes = pass_nodes_.get();
+    f.pass_ints = pass_ints_.get();
+    f.pass_best = pass_best_.get();
     f.keypoints = keypoints_.get();
     f.level_counts = level_counts_.get();
     f.output_slots = output_slots_.get();
@@ -281,7 +289,7 @@ class CudaExtractor::Impl {
     cuda::launch_fast_scores(f, plan_, s);
     cuda::launch_fast_cells(f, plan_, s);
     mark("fast");
-    cuda::launch_octree(f, plan_, s);
+    cuda::launch_octree(f, plan_, parallel_octree_, s);
     mark("octree");
     cuda::launch_blur(f, plan_, s);
     mark("blur");
@@ -381,6 +389,11 @@ class CudaExtractor::Impl {
   DeviceBuffer<int> level_counts_, output_slots_;
   DeviceBuffer<arith::OctreeNode> nodes_;
   DeviceBuffer<arith::OctreeExpansion> expand_, pending_list_;
+  DeviceBuffer<arith::PassNode> pass_nodes_;
+  DeviceBuffer<int> pass_ints_;
+  DeviceBuffer<unsigned long long> pass_best_;
+  // ORBGPU_OCTREE=sequential selects the one-thread quadtree kernel (for diagnosis).
+  bool parallel_octree_ = !(std::getenv("ORBGPU_OCTREE") && std::string(std::getenv("ORBGPU_OCTREE")) == "sequential");
   DeviceBuffer<std::uint8_t> output_;
   cuda::PinnedBuffer<std::uint8_t> staging_, output_host_;
   cuda::GraphExec graph_;

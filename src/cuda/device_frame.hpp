@@ -29,6 +29,9 @@ struct DeviceFrame {
   int* selected;
   arith::OctreeExpansion* expand;
   arith::OctreeExpansion* pending;
+  arith::PassNode* pass_nodes;     // the parallel quadtree's arenas
+  int* pass_ints;
+  unsigned long long* pass_best;
   arith::Candidate* keypoints;     // per-level kept keypoints, level coordinates
   int* level_counts;
   int* output_slots;
@@ -40,13 +43,15 @@ struct DeviceFrame {
 };
 
 // Error codes a kernel can raise in OutHeader::pad[0] (all would be orbgpu bugs).
-enum KernelError : int { kNoError = 0, kKeypointCapacity = 1, kCellCapacity = 2 };
+enum KernelError : int { kNoError = 0, kKeypointCapacity = 1, kCellCapacity = 2, kListCapacity = 3 };
 
 // Launchers, in pipeline order; all queue work on `stream` only.
 void launch_resize_level(const DeviceFrame& f, const FramePlan& plan, int level, cudaStream_t stream);
 void launch_fast_scores(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);
 void launch_fast_cells(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);
-void launch_octree(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);
+// The quadtree: `parallel` selects the data-parallel passes (octree_parallel.hpp), otherwise the
+// sequential distribution on one thread per level (octree.hpp). Both give the same output.
+void launch_octree(const DeviceFrame& f, const FramePlan& plan, bool parallel, cudaStream_t stream);
 void launch_blur(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);
 void launch_output_slots(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);
 void launch_describe(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);

@@ -109,8 +109,16 @@ FramePlan make_frame_plan(const ExtractorConfig& config, const ScaleTables& scal
     d.nodes = p.node_count;
     d.node_capacity = capacity > 0 ? arith::octree_node_capacity(capacity, n_ini) : 0;
     p.node_count += d.node_capacity;
+    d.pass_capacity = capacity > 0 ? arith::octree_list_capacity(capacity, n_ini, d.target) : 0;
+    d.pass_nodes = static_cast<int>(p.pass_node_count);
+    p.pass_node_count += 6LL * d.pass_capacity;
+    d.pass_ints = static_cast<int>(p.pass_int_count);
+    p.pass_int_count += 6LL * d.pass_capacity;
+    d.pass_best = static_cast<int>(p.pass_best_count);
+    p.pass_best_count += d.pass_capacity;
     d.expansions = p.expansion_count;
-    d.expansion_capacity = capacity > 0 ? arith::octree_expansion_capacity(capacity) : 0;
+    d.expansion_capacity =
+        capacity > 0 ? std::max(arith::octree_expansion_capacity(capacity), d.pass_capacity) : 0;
     p.expansion_count += d.expansion_capacity;
     // The quadtree keeps at most max(N + 2, 4 * initial nodes) leaves (spec 3.5).
     d.keypoints = p.keypoint_count;

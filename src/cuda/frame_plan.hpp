@@ -9,6 +9,7 @@
 
 #include "orbgpu/arith/cell_grid.hpp"
 #include "orbgpu/arith/octree.hpp"
+#include "orbgpu/arith/octree_parallel.hpp"
 #include "orbgpu/arith/resize.hpp"
 #include "orbgpu/extractor_config.hpp"
 #include "orbgpu/scale_tables.hpp"
@@ -33,6 +34,8 @@ struct DeviceLevel {
   int nodes, node_capacity;            // octree node pool and free list
   int expansions, expansion_capacity;  // octree expansion lists
   int keypoints, keypoint_capacity;    // per-level keypoint arena
+  int pass_capacity;                   // the parallel quadtree's list capacity L
+  int pass_nodes, pass_ints, pass_best;  // its arenas: 6L nodes, 6L ints, L keys
   int target;                // quadtree budget N[l]
   float scale;               // s[l]
   float size;                // keypoint size trunc(31 * s[l])
@@ -77,6 +80,7 @@ struct FramePlan {
   long long blurred_bytes = 0;
   long long score_count = 0;
   int candidate_count = 0, node_count = 0, expansion_count = 0, keypoint_count = 0;
+  long long pass_node_count = 0, pass_int_count = 0, pass_best_count = 0;
   int max_w = 0, max_h = 0;
 
   // Output (the per-frame download): per image a header, keypoints and descriptors.

@@ -52,6 +52,27 @@ ORBGPU_HD inline int octree_initial_nodes(int width, int height) {
   return n < 1 ? 1 : n;
 }
 
+// A split node's midlines: children are [x0, mx) / [mx, x1) by [y0, my) / [my, y1).
+struct OctreeMidlines {
+  int hx, hy;
+};
+ORBGPU_HD inline OctreeMidlines octree_midlines(int x0, int x1, int y0, int y1) {
+  return {static_cast<int>(ceilf(fdiv(static_cast<float>(x1 - x0), 2.f))),
+          static_cast<int>(ceilf(fdiv(static_cast<float>(y1 - y0), 2.f)))};
+}
+// Child of a keypoint: 0 = c1 (upper left), 1 = c2 (upper right), 2 = c3 (lower left),
+// 3 = c4 (lower right); the midlines compare as floats.
+ORBGPU_HD inline int octree_quadrant(const Candidate& c, int x0, int y0, OctreeMidlines m) {
+  return (c.x < static_cast<float>(x0 + m.hx) ? 0 : 1) + (c.y < static_cast<float>(y0 + m.hy) ? 0 : 2);
+}
+struct OctreeRect {
+  int x0, x1, y0, y1;
+};
+ORBGPU_HD inline OctreeRect octree_child_rect(int x0, int x1, int y0, int y1, OctreeMidlines m, int q) {
+  const int mx = x0 + m.hx, my = y0 + m.hy;
+  return OctreeRect{(q & 1) ? mx : x0, (q & 1) ? x1 : mx, (q & 2) ? my : y0, (q & 2) ? y1 : my};
+}
+
 namespace octree_detail {
 
 struct NodeList {
@@ -102,43 +123,30 @@ struct ExpansionLess {
 ORBGPU_HD inline int split_node(NodeList& list, const Candidate* cands, int id,
                                 OctreeExpansion* expand, int& n_expand) {
   const OctreeNode parent = list.ws.nodes[id];
-  const int hx = static_cast<int>(ceilf(fdiv(static_cast<float>(parent.x1 - parent.x0), 2.f)));
-  const int hy = static_cast<int>(ceilf(fdiv(static_cast<float>(parent.y1 - parent.y0), 2.f)));
-  const float mx = static_cast<float>(parent.x0 + hx);
-  const float my = static_cast<float>(parent.y0 + hy);
+  const OctreeMidlines m = octree_midlines(parent.x0, parent.x1, parent.y0, parent.y1);
 
-  // Child index per keypoint: 0 = c1 (UL), 1 = c2 (UR), 2 = c3 (BL), 3 = c4 (BR).
   int count[4] = {0, 0, 0, 0};
   int* keys = list.ws.keys;
-  for (int k = parent.begin; k < parent.end; ++k) {
-    const Candidate& c = cands[keys[k]];
-    const int child = (c.x < mx ? 0 : 1) + (c.y < my ? 0 : 2);
-    ++count[child];
-  }
+  for (int k = parent.begin; k < parent.end; ++k)
+    ++count[octree_quadrant(cands[keys[k]], parent.x0, parent.y0, m)];
   int start[4];
   start[0] = parent.begin;
   for (int c = 1; c < 4; ++c) start[c] = start[c - 1] + count[c - 1];
   int fill[4] = {start[0], start[1], start[2], start[3]};
-  for (int k = parent.begin; k < parent.end; ++k) {
-    const Candidate& c = cands[keys[k]];
-    const int child = (c.x < mx ? 0 : 1) + (c.y < my ? 0 : 2);
-    list.ws.scratch[fill[child]++] = keys[k];
-  }
+  for (int k = parent.begin; k < parent.end; ++k)
+    list.ws.scratch[fill[octree_quadrant(cands[keys[k]], parent.x0, parent.y0, m)]++] = keys[k];
   for (int k = parent.begin; k < parent.end; ++k) keys[k] = list.ws.scratch[k];
 
   const int next = list.erase(id);
-  const int cx0[4] = {parent.x0, parent.x0 + hx, parent.x0, parent.x0 + hx};
-  const int cx1[4] = {parent.x0 + hx, parent.x1, parent.x0 + hx, parent.x1};
-  const int cy0[4] = {parent.y0, parent.y0, parent.y0 + hy, parent.y0 + hy};
-  const int cy1[4] = {parent.y0 + hy, parent.y0 + hy, parent.y1, parent.y1};
   for (int c = 0; c < 4; ++c) {
     if (count[c] == 0) continue;
     const int child = list.allocate();
     OctreeNode& n = list.ws.nodes[child];
-    n.x0 = cx0[c];
-    n.x1 = cx1[c];
-    n.y0 = cy0[c];
-    n.y1 = cy1[c];
+    const OctreeRect r = octree_child_rect(parent.x0, parent.x1, parent.y0, parent.y1, m, c);
+    n.x0 = r.x0;
+    n.x1 = r.x1;
+    n.y0 = r.y0;
+    n.y1 = r.y1;
     n.begin = start[c];
     n.end = start[c] + count[c];
     n.done = count[c] == 1;
