@@ -188,6 +188,27 @@ TEST(Fast, OutOfRangeThresholdsAreClamped) {
   }
 }
 
+TEST(FastScore, PreTestNeverRejectsACorner) {
+  Rng rng(31);
+  long corners = 0, rejected = 0;
+  for (int i = 0; i < 300; ++i) {
+    const cv::Mat img = random_image(rng, 40, 40);
+    for (int t : {0, 1, 7, 20, 60, 200}) {
+      for (int y = 3; y < img.rows - 3; ++y)
+        for (int x = 3; x < img.cols - 3; ++x) {
+          const std::uint8_t* p = img.ptr(y) + x;
+          const bool corner = arith::fast_score(p, static_cast<int>(img.step)) >= t;
+          const bool maybe = arith::fast_may_be_corner(p, static_cast<int>(img.step), t);
+          ASSERT_TRUE(maybe || !corner) << "rejected a corner at (" << x << "," << y << ") t=" << t;
+          corners += corner;
+          rejected += !maybe;
+        }
+    }
+  }
+  EXPECT_GT(corners, 10000);   // the check saw real corners
+  EXPECT_GT(rejected, 100000);  // and the pre-test rejects most other pixels
+}
+
 TEST(FastScore, ThresholdClamp) {
   EXPECT_EQ(arith::fast_clamp_threshold(-5), 0);
   EXPECT_EQ(arith::fast_clamp_threshold(0), 0);

@@ -51,6 +51,19 @@ ORBGPU_HD inline int fast_score(const std::uint8_t* p, int pitch) {
 
 ORBGPU_HD inline int fast_clamp_threshold(int t) { return iclamp(t, 0, 255); }
 
+// A necessary condition for being a corner at threshold t: every arc of 9 ring pixels contains
+// two neighbouring compass pixels (ring positions 0, 4, 8, 12), so some neighbouring pair must
+// both be brighter than centre + t, or both darker than centre - t. Rejects most pixels with
+// four reads; fast_score() >= t still decides.
+ORBGPU_HD inline bool fast_may_be_corner(const std::uint8_t* p, int pitch, int t) {
+  const int c = p[0];
+  const int q0 = p[3 * pitch], q4 = p[3], q8 = p[-3 * pitch], q12 = p[-3];
+  const bool b0 = q0 > c + t, b4 = q4 > c + t, b8 = q8 > c + t, b12 = q12 > c + t;
+  const bool d0 = q0 < c - t, d4 = q4 < c - t, d8 = q8 < c - t, d12 = q12 < c - t;
+  return (b0 && b4) || (b4 && b8) || (b8 && b12) || (b12 && b0) || (d0 && d4) || (d4 && d8) ||
+         (d8 && d12) || (d12 && d0);
+}
+
 // A rectangle of tested pixels [x0, x1] x [y0, y1] (inclusive), in one coordinate frame.
 struct PixelZone {
   int x0, y0, x1, y1;
