@@ -12,6 +12,7 @@
 #include "orbgpu/arith/introsort.hpp"
 #include "orbgpu/arith/lapping.hpp"
 #include "orbgpu/arith/octree.hpp"
+#include "orbgpu/arith/octree_parallel.hpp"
 #include "orbgpu/arith/orientation.hpp"
 
 namespace orbgpu::test {
