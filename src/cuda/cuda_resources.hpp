@@ -9,54 +9,34 @@
 
 namespace orbgpu::cuda {
 
-template <class T>
-class DeviceBuffer {
- public:
-  DeviceBuffer() = default;
-  explicit DeviceBuffer(std::size_t count) { resize(count); }
-  ~DeviceBuffer() { release(); }
-  DeviceBuffer(const DeviceBuffer&) = delete;
-  DeviceBuffer& operator=(const DeviceBuffer&) = delete;
-  DeviceBuffer(DeviceBuffer&& o) noexcept : ptr_(std::exchange(o.ptr_, nullptr)), count_(std::exchange(o.count_, 0)) {}
-  DeviceBuffer& operator=(DeviceBuffer&& o) noexcept {
-    if (this != &o) {
-      release();
-      ptr_ = std::exchange(o.ptr_, nullptr);
-      count_ = std::exchange(o.count_, 0);
-    }
-    return *this;
-  }
-  // Discards the contents; allocates only when growing.
-  void resize(std::size_t count) {
-    if (count <= count_) return;
-    release();
+// Device memory (cudaMalloc) and pinned host memory (cudaMallocHost).
+struct DeviceMemory {
+  static void* allocate(std::size_t bytes) {
     void* p = nullptr;
-    ORBGPU_CUDA_CHECK(cudaMalloc(&p, count * sizeof(T)));
-    ptr_ = static_cast<T*>(p);
-    count_ = count;
+    ORBGPU_CUDA_CHECK(cudaMalloc(&p, bytes));
+    return p;
   }
-  T* get() const { return ptr_; }
-  std::size_t size() const { return count_; }
-
- private:
-  void release() noexcept {
-    if (ptr_) cudaFree(ptr_);
-    ptr_ = nullptr;
-    count_ = 0;
+  static void release(void* p) noexcept { cudaFree(p); }
+};
+struct PinnedMemory {
+  static void* allocate(std::size_t bytes) {
+    void* p = nullptr;
+    ORBGPU_CUDA_CHECK(cudaMallocHost(&p, bytes));
+    return p;
   }
-  T* ptr_ = nullptr;
-  std::size_t count_ = 0;
+  static void release(void* p) noexcept { cudaFreeHost(p); }
 };
 
-template <class T>
-class PinnedBuffer {
+// An owning array of T in Memory; resize() discards the contents and allocates only to grow.
+template <class T, class Memory>
+class Buffer {
  public:
-  PinnedBuffer() = default;
-  ~PinnedBuffer() { release(); }
-  PinnedBuffer(const PinnedBuffer&) = delete;
-  PinnedBuffer& operator=(const PinnedBuffer&) = delete;
-  PinnedBuffer(PinnedBuffer&& o) noexcept : ptr_(std::exchange(o.ptr_, nullptr)), count_(std::exchange(o.count_, 0)) {}
-  PinnedBuffer& operator=(PinnedBuffer&& o) noexcept {
+  Buffer() = default;
+  ~Buffer() { release(); }
+  Buffer(const Buffer&) = delete;
+  Buffer& operator=(const Buffer&) = delete;
+  Buffer(Buffer&& o) noexcept : ptr_(std::exchange(o.ptr_, nullptr)), count_(std::exchange(o.count_, 0)) {}
+  Buffer& operator=(Buffer&& o) noexcept {
     if (this != &o) {
       release();
       ptr_ = std::exchange(o.ptr_, nullptr);
@@ -67,9 +47,7 @@ class PinnedBuffer {
   void resize(std::size_t count) {
     if (count <= count_) return;
     release();
-    void* p = nullptr;
-    ORBGPU_CUDA_CHECK(cudaMallocHost(&p, count * sizeof(T)));
-    ptr_ = static_cast<T*>(p);
+    ptr_ = static_cast<T*>(Memory::allocate(count * sizeof(T)));
     count_ = count;
   }
   T* get() const { return ptr_; }
@@ -77,13 +55,18 @@ class PinnedBuffer {
 
  private:
   void release() noexcept {
-    if (ptr_) cudaFreeHost(ptr_);
+    if (ptr_) Memory::release(ptr_);
     ptr_ = nullptr;
     count_ = 0;
   }
   T* ptr_ = nullptr;
   std::size_t count_ = 0;
 };
+
+template <class T>
+using DeviceBuffer = Buffer<T, DeviceMemory>;
+template <class T>
+using PinnedBuffer = Buffer<T, PinnedMemory>;
 
 class Stream {
  public:

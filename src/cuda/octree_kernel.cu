@@ -38,6 +38,17 @@ __device__ void raise_error(const DeviceFrame& f, int image, int code) {
   atomicExch(reinterpret_cast<int*>(f.output + f.out_header[image]) + 2, code);
 }
 
+// Records a level's keypoint count, clamped to its capacity (exceeding it would be an orbgpu bug
+// and is reported to the host).
+__device__ int record_level_count(const DeviceFrame& f, const DeviceLevel& d, int level_index, int count) {
+  if (count > d.keypoint_capacity) {
+    raise_error(f, d.image, kKeypointCapacity);
+    count = d.keypoint_capacity;
+  }
+  f.level_counts[level_index] = count;
+  return count;
+}
+
 // Writes the kept candidates as level-pixel keypoints.
 __device__ void emit_keypoints(const DeviceFrame& f, const DeviceLevel& d, int kept, int threads) {
   const arith::Candidate* cands = f.candidates + d.candidates;
@@ -64,12 +75,7 @@ __global__ void octree_kernel(DeviceFrame f) {
       count = arith::distribute_octree(cands, n, d.grid.min_x, d.grid.max_x, d.grid.min_y,
                                        d.grid.max_y, d.target, ws, f.selected + d.candidates);
     }
-    if (count > d.keypoint_capacity) {
-      raise_error(f, d.image, kKeypointCapacity);
-      count = d.keypoint_capacity;
-    }
-    kept = count;
-    f.level_counts[li] = count;
+    kept = record_level_count(f, d, li, count);
   }
   __syncthreads();
   emit_keypoints(f, d, kept, kThreads);
@@ -257,15 +263,7 @@ __global__ void __launch_bounds__(kPassThreads) octree_passes_kernel(DeviceFrame
   for (int c = tid; c < n; c += kPassThreads) atomicMax(&best[node_of[c]], arith::selection_key(cands[c].response, c));
   __syncthreads();
   for (int i = tid; i < size; i += kPassThreads) f.selected[d.candidates + i] = arith::selection_index(best[i]);
-  if (tid == 0) {
-    int count = size;
-    if (count > d.keypoint_capacity) {
-      raise_error(f, d.image, kKeypointCapacity);
-      count = d.keypoint_capacity;
-    }
-    s_kept = count;
-    f.level_counts[li] = count;
-  }
+  if (tid == 0) s_kept = record_level_count(f, d, li, size);
   __syncthreads();
   emit_keypoints(f, d, s_kept, kPassThreads);
 }
