@@ -14,14 +14,17 @@ nproc | sed 's/^/cpu cores: /' | tee -a "$out/gpu.txt"
 grep -m1 'model name' /proc/cpuinfo | tee -a "$out/gpu.txt"
 if [[ $what == tests || $what == all ]]; then
   timeout 400 .device/run orbgpu_cuda_tests --gtest_brief=1 > "$out/cuda_tests.log" 2>&1
-  echo "cuda tests exit: $?"; tail -25 "$out/cuda_tests.log"
+  echo "cuda tests exit: $?"; grep -E "Failure|FAILED|PASSED|SKIPPED|tests ran|Expected|Which is|first at|entry|line [0-9]" "$out/cuda_tests.log" | cut -c1-240 | head -60
+  ORBGPU_OCTREE=sequential timeout 120 .device/run orbgpu_cuda_tests --gtest_filter='CudaStages.*:CudaApi.Stereo*' \
+    --gtest_brief=1 > "$out/cuda_tests_sequential_octree.log" 2>&1
+  echo "sequential-quadtree kernel: exit $?"; tail -3 "$out/cuda_tests_sequential_octree.log"
 fi
 if [[ $what == sanitize || $what == all ]]; then
-  filter='CudaApi.StereoPair*:CudaApi.Asynchronous*:CudaApi.DeviceMemoryInput:CudaGolden.*/stereo_box:CudaGolden.*/variant_graf1'
+  filter='CudaApi.StereoPair*:CudaApi.Asynchronous*:CudaApi.DeviceMemoryInput:CudaStages.TexturedImage:All/CudaGolden.*/stereo_box'
   for tool in memcheck racecheck; do
     timeout 300 compute-sanitizer --tool $tool --error-exitcode 9 .device/run orbgpu_cuda_tests \
       --gtest_filter="$filter" --gtest_brief=1 > "$out/sanitizer_$tool.log" 2>&1
-    echo "compute-sanitizer $tool exit: $?"; tail -6 "$out/sanitizer_$tool.log"
+    echo "compute-sanitizer $tool exit: $?"; grep -E "ERROR SUMMARY|RACECHECK SUMMARY|PASSED|FAILED" "$out/sanitizer_$tool.log" | head -8
   done
 fi
 if [[ $what == bench || $what == all ]]; then

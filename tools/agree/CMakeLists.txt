@@ -21,7 +21,6 @@ add_executable(orbgpu-agree
   comparison_run.cpp
   dump_side.cpp
   euroc_frames.cpp
-  image_files.cpp
   image_frames.cpp
   json_report.cpp
   markdown_report.cpp
@@ -31,7 +30,7 @@ add_executable(orbgpu-agree
   progress_bar.cpp
   summary_table.cpp
   video_frames.cpp)
-target_link_libraries(orbgpu-agree PRIVATE orbgpu_agree orbgpu_io opencv_imgcodecs opencv_videoio
+target_link_libraries(orbgpu-agree PRIVATE orbgpu_tool_common orbgpu_agree orbgpu_io opencv_imgcodecs opencv_videoio
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(orbgpu-agree PRIVATE -Wall -Wextra)
 set_target_properties(orbgpu-agree PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

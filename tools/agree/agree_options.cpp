@@ -1,12 +1,13 @@
 #include "agree_options.hpp"
 
 #include <stdexcept>
-#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 #include <opencv2/core/persistence.hpp>
 
+#include "common/command_line.hpp"
+#include "common/extractor_flags.hpp"
 #include "tool_error.hpp"
 
 namespace orbgpu::agree {
@@ -87,9 +88,7 @@ std::optional<AgreeOptions> parse_agree_options(int argc, char** argv) {
   std::string camera = "0";
   std::vector<std::string> backends;
   std::string candidate_name;
-  ExtractorConfig flags;
-  std::pair<int, int> lapping{0, -1};
-  bool fused_offsets = false;
+  tools::ExtractorFlags extractor_flags;
   double require = 0;
 
   app.add_option("input", options.input, "EuRoC/ASL sequence, image folder, image or video file")
@@ -107,18 +106,9 @@ std::optional<AgreeOptions> parse_agree_options(int argc, char** argv) {
       "Reference side: a folder of golden-format dumps, one per frame")->type_name("DIR");
   backends_opt->excludes(backend_opt)->excludes(against_opt);
   backend_opt->needs(against_opt);
-  CLI::Option* nfeatures = app.add_option("--nfeatures", flags.nfeatures, "Number of features, ORBextractor.nFeatures [1200]")->type_name("N");
-  CLI::Option* scale = app.add_option("--scale-factor", flags.scale_factor, "Pyramid scale factor, ORBextractor.scaleFactor [1.2]")->type_name("F");
-  CLI::Option* nlevels = app.add_option("--nlevels", flags.nlevels, "Pyramid levels, ORBextractor.nLevels [8]")->type_name("N");
-  CLI::Option* ini_fast = app.add_option("--ini-fast", flags.ini_th_fast, "Initial FAST threshold, ORBextractor.iniThFAST [20]")->type_name("T");
-  CLI::Option* min_fast = app.add_option("--min-fast", flags.min_th_fast, "Fallback FAST threshold, ORBextractor.minThFAST [7]")->type_name("T");
-  CLI::Option* lapping_opt = app.add_option("--lapping", lapping,
-      "Lapping area of every frame: keypoints with A <= x <= B go last, reversed [default: none]")->type_name("A B");
-  app.add_option("--settings", options.settings_path,
-      "Read ORBextractor.* (and Camera.width/height, checked against the frames) of an ORB-SLAM3 settings file")
-      ->type_name("ORBSLAM3.yaml");
-  app.add_flag("--fused-offsets", fused_offsets,
-      "Round the descriptor offsets as ORB-SLAM3 built with -march=native on an FMA CPU does");
+  extractor_flags.add_to(app, options.settings_path,
+      "Lapping area of every frame: keypoints with A <= x <= B go last, reversed [default: none]",
+      "Read ORBextractor.* (and Camera.width/height, checked against the frames) of an ORB-SLAM3 settings file");
   app.add_option("--json", options.json_path, "Write all figures, per frame and in total, to FILE")->type_name("FILE");
   app.add_option("--out-dir", options.out_dir, "Write report.md, agreement.png and overlay.png into DIR")->type_name("DIR");
   CLI::Option* require_opt = app.add_option("--require", require,
@@ -126,14 +116,7 @@ std::optional<AgreeOptions> parse_agree_options(int argc, char** argv) {
   app.add_option("--mismatches", options.max_mismatches, "How many mismatches to list [20]")->type_name("N");
   app.add_flag("-q,--quiet", options.quiet, "No progress bar and no warnings");
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::Success& e) {  // --help
-    app.exit(e);
-    return std::nullopt;
-  } catch (const CLI::ParseError& e) {
-    usage_error(e.what());
-  }
+  if (!tools::parse_command_line(app, argc, argv)) return std::nullopt;  // --help
 
   options.camera = camera_option(camera);
   options.camera_given = camera_opt->count() > 0;
@@ -158,28 +141,9 @@ std::optional<AgreeOptions> parse_agree_options(int argc, char** argv) {
   if (wants_cuda && !cuda_available())
     usage_error("the cuda backend needs a CUDA device, and none is available (or orbgpu was built without CUDA)");
 
-  ExtractorConfig config;
-  if (!options.settings_path.empty()) {
-    try {
-      config = load_orbslam3_settings(options.settings_path, config);
-    } catch (const std::exception& e) {
-      usage_error(std::string("--settings: ") + e.what());
-    }
-    options.settings_image_size = settings_image_size(options.settings_path);
-  }
-  if (nfeatures->count() > 0) config.nfeatures = flags.nfeatures;
-  if (scale->count() > 0) config.scale_factor = flags.scale_factor;
-  if (nlevels->count() > 0) config.nlevels = flags.nlevels;
-  if (ini_fast->count() > 0) config.ini_th_fast = flags.ini_th_fast;
-  if (min_fast->count() > 0) config.min_th_fast = flags.min_th_fast;
-  if (fused_offsets) config.rounding = DescriptorRounding::Fused;
-  try {
-    config.validate();
-  } catch (const std::invalid_argument& e) {
-    usage_error(std::string("invalid extractor settings: ") + e.what());
-  }
-  options.config = config;
-  if (lapping_opt->count() > 0) options.lapping = LappingArea{lapping.first, lapping.second};
+  options.config = extractor_flags.resolve(options.settings_path);
+  if (!options.settings_path.empty()) options.settings_image_size = settings_image_size(options.settings_path);
+  options.lapping = extractor_flags.lapping();
   if (require_opt->count() > 0) {
     if (!(require >= 0 && require <= 100)) usage_error("--require must be a percentage in [0, 100]");
     options.require_percent = require;

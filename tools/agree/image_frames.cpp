@@ -4,7 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "frame_source.hpp"
-#include "image_files.hpp"
+#include "common/image_files.hpp"
 #include "tool_error.hpp"
 
 namespace orbgpu::agree {
@@ -17,7 +17,7 @@ class ImageFrames : public FrameSource {
   ImageFrames(const std::string& input, const FrameSelection& selection) : input_(input) {
     std::error_code ec;
     is_folder_ = fs::is_directory(input, ec);
-    const std::vector<fs::path> all = is_folder_ ? list_images(input) : std::vector<fs::path>{fs::path(input)};
+    const std::vector<fs::path> all = is_folder_ ? tools::list_images(input) : std::vector<fs::path>{fs::path(input)};
     if (all.empty()) usage_error("no images (jpg, jpeg, png, pgm, ppm, bmp, tif, tiff) in folder '" + input + "'");
     for (const std::size_t i : selected_indices(selection, all.size())) files_.push_back(all[i]);
     if (files_.empty()) usage_error("--start is past the last image of '" + input + "'");

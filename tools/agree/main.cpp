@@ -2,9 +2,8 @@
 #include <iostream>
 #include <string>
 
-#include <opencv2/core/utils/logger.hpp>
-
 #include "agree_options.hpp"
+#include "common/tool_main.hpp"
 #include "comparison_run.hpp"
 #include "feature_side.hpp"
 #include "frame_source.hpp"
@@ -52,27 +51,10 @@ int run(int argc, char** argv) {
   return kExitSuccess;
 }
 
-// OpenCV's messages end in a newline and may span lines; the error report is one line.
-std::string one_line(std::string message) {
-  for (char& c : message)
-    if (c == '\n' || c == '\r') c = ' ';
-  while (!message.empty() && message.back() == ' ') message.pop_back();
-  return message;
-}
-
 }  // namespace
 }  // namespace orbgpu::agree
 
 int main(int argc, char** argv) {
   using namespace orbgpu::agree;
-  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);  // errors are ours to report
-  try {
-    return run(argc, argv);
-  } catch (const ToolError& e) {
-    std::cerr << "orbgpu-agree: error: " << one_line(e.what()) << '\n';
-    return e.status();
-  } catch (const std::exception& e) {
-    std::cerr << "orbgpu-agree: error: " << one_line(e.what()) << '\n';
-    return kExitFailed;
-  }
+  return orbgpu::tools::tool_main("orbgpu-agree", kExitFailed, run, argc, argv);
 }

@@ -1,7 +1,7 @@
 #include <filesystem>
 
 #include "frame_source.hpp"
-#include "image_files.hpp"
+#include "common/image_files.hpp"
 #include "tool_error.hpp"
 
 namespace orbgpu::agree {
@@ -26,7 +26,7 @@ std::unique_ptr<FrameSource> open_frame_source(const AgreeOptions& options) {
   if (!is_euroc && options.camera_given)
     usage_error("--camera applies to EuRoC/ASL sequences only, and '" + options.input + "' is none");
   if (is_euroc) return open_euroc_frames(options.input, options.camera, options.selection);
-  if (fs::is_directory(input, ec) || has_image_extension(input))
+  if (fs::is_directory(input, ec) || tools::has_image_extension(input))
     return open_image_frames(options.input, options.selection);
   return open_video_frames(options.input, options.selection);
 }

@@ -1,7 +1,7 @@
 #pragma once
-// A failure orbgpu-agree reports as one "orbgpu-agree: error: ..." line and an exit status.
-#include <stdexcept>
-#include <string>
+// A failure orbgpu-agree reports as one "orbgpu-agree: error: ..." line and an exit status
+// (ToolError and usage_error are common/tool_error.hpp's).
+#include "common/tool_error.hpp"
 
 namespace orbgpu::agree {
 
@@ -11,16 +11,9 @@ enum ExitStatus : int {
   kExitUsageError = 2,      // bad options, unreadable inputs, no backend, nothing compared
   kExitBelowRequired = 3,   // --require was not met
 };
+static_assert(kExitUsageError == tools::kUsageErrorStatus, "usage_error() exits with kExitUsageError");
 
-class ToolError : public std::runtime_error {
- public:
-  ToolError(ExitStatus status, const std::string& message) : std::runtime_error(message), status_(status) {}
-  ExitStatus status() const { return status_; }
-
- private:
-  ExitStatus status_;
-};
-
-[[noreturn]] inline void usage_error(const std::string& message) { throw ToolError(kExitUsageError, message); }
+using tools::ToolError;
+using tools::usage_error;
 
 }  // namespace orbgpu::agree

@@ -1,11 +1,11 @@
 #include "extract_options.hpp"
 
-#include <iostream>
 #include <stdexcept>
-#include <utility>
 
 #include <CLI/CLI.hpp>
 
+#include "common/command_line.hpp"
+#include "common/extractor_flags.hpp"
 #include "tool_error.hpp"
 
 namespace orbgpu::tools {
@@ -42,9 +42,7 @@ std::optional<ExtractOptions> parse_extract_options(int argc, char** argv) {
   ExtractOptions options;
   std::string backend_name = "reference";
   std::string settings_path;
-  ExtractorConfig flags;  // the values of the flags that are given
-  std::pair<int, int> lapping{0, -1};
-  bool fused_offsets = false;
+  ExtractorFlags extractor_flags;
 
   app.add_option("input", options.input, "An image file, or a folder of images")->required()->type_name("IMAGE|IMAGE_DIR");
   CLI::Option* dump = app.add_option("--dump", options.dump, "Write the dump of the single IMAGE to FILE")->type_name("FILE");
@@ -53,28 +51,11 @@ std::optional<ExtractOptions> parse_extract_options(int argc, char** argv) {
   dump->excludes(dump_dir);
   app.add_option("--backend", backend_name, "reference (OpenCV, ground truth), portable or cuda [default: reference]")
       ->type_name("NAME");
-  CLI::Option* nfeatures = app.add_option("--nfeatures", flags.nfeatures, "Number of features, ORBextractor.nFeatures [1200]")->type_name("N");
-  CLI::Option* scale = app.add_option("--scale-factor", flags.scale_factor, "Pyramid scale factor, ORBextractor.scaleFactor [1.2]")->type_name("F");
-  CLI::Option* nlevels = app.add_option("--nlevels", flags.nlevels, "Pyramid levels, ORBextractor.nLevels [8]")->type_name("N");
-  CLI::Option* ini_fast = app.add_option("--ini-fast", flags.ini_th_fast, "Initial FAST threshold, ORBextractor.iniThFAST [20]")->type_name("T");
-  CLI::Option* min_fast = app.add_option("--min-fast", flags.min_th_fast, "Fallback FAST threshold, ORBextractor.minThFAST [7]")->type_name("T");
-  CLI::Option* lapping_opt = app.add_option("--lapping", lapping,
-                                            "Lapping area: keypoints with A <= x <= B go last, reversed [default: none]")
-                                 ->type_name("A B");
-  app.add_option("--settings", settings_path, "Read the ORBextractor.* keys of an ORB-SLAM3 settings file")
-      ->type_name("ORBSLAM3.yaml");
-  app.add_flag("--fused-offsets", fused_offsets,
-               "Round the descriptor offsets as ORB-SLAM3 built with -march=native on an FMA CPU does");
+  extractor_flags.add_to(app, settings_path, "Lapping area: keypoints with A <= x <= B go last, reversed [default: none]",
+                         "Read the ORBextractor.* keys of an ORB-SLAM3 settings file");
   app.add_flag("-q,--quiet", options.quiet, "Print nothing but errors");
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::Success& e) {  // --help
-    app.exit(e);
-    return std::nullopt;
-  } catch (const CLI::ParseError& e) {
-    usage_error(e.what());
-  }
+  if (!parse_command_line(app, argc, argv)) return std::nullopt;  // --help
 
   try {
     options.backend = parse_backend(backend_name);
@@ -82,27 +63,8 @@ std::optional<ExtractOptions> parse_extract_options(int argc, char** argv) {
     usage_error(std::string("--backend: ") + e.what());
   }
 
-  ExtractorConfig config;
-  if (!settings_path.empty()) {
-    try {
-      config = load_orbslam3_settings(settings_path, config);
-    } catch (const std::exception& e) {
-      usage_error(std::string("--settings: ") + e.what());
-    }
-  }
-  if (nfeatures->count() > 0) config.nfeatures = flags.nfeatures;
-  if (scale->count() > 0) config.scale_factor = flags.scale_factor;
-  if (nlevels->count() > 0) config.nlevels = flags.nlevels;
-  if (ini_fast->count() > 0) config.ini_th_fast = flags.ini_th_fast;
-  if (min_fast->count() > 0) config.min_th_fast = flags.min_th_fast;
-  if (fused_offsets) config.rounding = DescriptorRounding::Fused;
-  try {
-    config.validate();
-  } catch (const std::invalid_argument& e) {
-    usage_error(std::string("invalid extractor settings: ") + e.what());
-  }
-  options.config = config;
-  if (lapping_opt->count() > 0) options.lapping = LappingArea{lapping.first, lapping.second};
+  options.config = extractor_flags.resolve(settings_path);
+  options.lapping = extractor_flags.lapping();
   return options;
 }
 

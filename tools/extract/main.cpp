@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include <opencv2/core/utils/logger.hpp>
-
+#include "common/image_files.hpp"
+#include "common/tool_main.hpp"
 #include "extract_options.hpp"
 #include "extraction_summary.hpp"
 #include "image_inputs.hpp"
@@ -89,28 +89,7 @@ int run(int argc, char** argv) {
 }  // namespace
 }  // namespace orbgpu::tools
 
-namespace {
-
-// OpenCV's messages end in a newline and may span lines; the error report is one line.
-std::string one_line(std::string message) {
-  for (char& c : message)
-    if (c == '\n' || c == '\r') c = ' ';
-  while (!message.empty() && message.back() == ' ') message.pop_back();
-  return message;
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
   using namespace orbgpu::tools;
-  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);  // errors are ours to report
-  try {
-    return run(argc, argv);
-  } catch (const ToolError& e) {
-    std::cerr << "orbgpu-extract: error: " << one_line(e.what()) << '\n';
-    return e.status();
-  } catch (const std::exception& e) {
-    std::cerr << "orbgpu-extract: error: " << one_line(e.what()) << '\n';
-    return kExitExtractionFailed;
-  }
+  return tool_main("orbgpu-extract", kExitExtractionFailed, run, argc, argv);
 }

@@ -1,7 +1,7 @@
 #pragma once
-// A failure the tool reports as one "orbgpu-extract: error: ..." line and an exit status.
-#include <stdexcept>
-#include <string>
+// A failure the tool reports as one "orbgpu-extract: error: ..." line and an exit status
+// (ToolError and usage_error are common/tool_error.hpp's).
+#include "common/tool_error.hpp"
 
 namespace orbgpu::tools {
 
@@ -10,19 +10,6 @@ enum ExitStatus : int {
   kExitExtractionFailed = 1,
   kExitUsageError = 2,  // bad options, unreadable inputs, unwritable outputs, no backend
 };
-
-class ToolError : public std::runtime_error {
- public:
-  ToolError(ExitStatus status, const std::string& message)
-      : std::runtime_error(message), status_(status) {}
-  ExitStatus status() const { return status_; }
-
- private:
-  ExitStatus status_;
-};
-
-[[noreturn]] inline void usage_error(const std::string& message) {
-  throw ToolError(kExitUsageError, message);
-}
+static_assert(kExitUsageError == kUsageErrorStatus, "usage_error() exits with kExitUsageError");
 
 }  // namespace orbgpu::tools

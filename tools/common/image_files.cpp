@@ -1,13 +1,13 @@
-#include "image_files.hpp"
+#include "common/image_files.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <string>
 
-#include "tool_error.hpp"
+#include "common/tool_error.hpp"
 
-namespace orbgpu::agree {
+namespace orbgpu::tools {
 
 namespace fs = std::filesystem;
 
@@ -30,4 +30,4 @@ std::vector<fs::path> list_images(const fs::path& dir) {
   return images;
 }
 
-}  // namespace orbgpu::agree
+}  // namespace orbgpu::tools
