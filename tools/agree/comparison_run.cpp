@@ -1,5 +1,6 @@
 #include "comparison_run.hpp"
 
+#include <chrono>
 #include <utility>
 
 #include "progress_bar.hpp"
@@ -24,8 +25,14 @@ ComparisonRun run_comparison(FrameSource& source, FeatureSide& reference, Featur
 
   std::size_t frames_done = 0;
   while (std::optional<InputFrame> frame = source.next()) {
+    const auto t0 = std::chrono::steady_clock::now();
     const std::vector<SideResult> ref = reference.features(*frame);
+    const auto t1 = std::chrono::steady_clock::now();
     const std::vector<SideResult> cand = candidate.features(*frame);
+    const auto t2 = std::chrono::steady_clock::now();
+    run.reference_seconds += std::chrono::duration<double>(t1 - t0).count();
+    run.candidate_seconds += std::chrono::duration<double>(t2 - t1).count();
+    ++run.timed_frames;
     for (size_t i = 0; i < frame->images.size(); ++i) {
       const InputImage& image = frame->images[i];
       const std::string& problem = !image.problem.empty() ? image.problem

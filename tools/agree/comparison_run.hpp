@@ -29,6 +29,9 @@ struct ComparisonRun {
   AgreementAccumulator accumulator;
   std::optional<OverlayFrame> overlay;
   std::optional<std::string> size_warning;  // frames that differ from --settings' image size
+  // Wall-clock seconds each side spent on all frames (a dump side: reading and parsing).
+  double reference_seconds = 0, candidate_seconds = 0;
+  std::size_t timed_frames = 0;
 };
 
 ComparisonRun run_comparison(FrameSource& source, FeatureSide& reference, FeatureSide& candidate,

@@ -101,6 +101,8 @@ json run_json(const ComparisonRun& run, const AgreeOptions& options) {
                            {"identical_descriptors", PublishedAgreement::identical_descriptors}}},
             {"frames_compared", run.accumulator.frames().size()},
             {"frames_skipped", run.accumulator.skipped().size()},
+            {"seconds", {{"reference", run.reference_seconds}, {"candidate", run.candidate_seconds},
+                         {"frames", run.timed_frames}}},
             {"total", agreement_json(total)},
             {"frames", frames},
             {"skipped", skipped}};

@@ -26,7 +26,16 @@ std::string summary_table(const ComparisonRun& run, const AgreeOptions& options)
       << " (reference)\n";
   out << "  input: " << run.source_description << "\n";
   out << "  frames: " << run.accumulator.frames().size() << " compared, " << run.accumulator.skipped().size()
-      << " skipped\n\n";
+      << " skipped\n";
+  if (run.timed_frames > 0) {
+    const double n = static_cast<double>(run.timed_frames);
+    char timing[160];
+    std::snprintf(timing, sizeof timing, "  time per frame: %s %.3f ms, %s %.3f ms (wall clock)\n",
+                  run.candidate_label.c_str(), 1e3 * run.candidate_seconds / n, run.reference_label.c_str(),
+                  1e3 * run.reference_seconds / n);
+    out << timing;
+  }
+  out << "\n";
   out << row("figure", "this run", "best published GPU port");
   out << row("keypoints (reference / candidate)",
              std::to_string(t.reference_count) + " / " + std::to_string(t.candidate_count));
