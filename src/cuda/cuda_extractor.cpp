@@ -179,7 +179,7 @@ class CudaExtractor::Impl {
     if (have_plan_ && plan_.sizes == sizes) return;
     // Any failure below leaves no half-built plan behind.
     have_plan_ = false;
-    plan_ = cuda::make_frame_plan(config_, scales_, sizes);
+    plan_ = cuda::make_frame_plan(scales_, sizes);
     allocate();
     upload_tables();
     capture_graph();
@@ -202,7 +202,6 @@ class CudaExtractor::Impl {
     grow(scores_, plan_.score_count);
     grow(slots_, plan_.candidate_count);
     grow(cell_counts_, static_cast<long long>(plan_.cells.size()));
-    grow(cell_thresholds_, static_cast<long long>(plan_.cells.size()));
     grow(candidates_, plan_.candidate_count);
     grow(nodes_, plan_.node_count);
     grow(free_nodes_, plan_.node_count);
@@ -251,7 +250,6 @@ class CudaExtractor::Impl {
     f.scores = scores_.get();
     f.slots = slots_.get();
     f.cell_counts = cell_counts_.get();
-    f.cell_thresholds = cell_thresholds_.get();
     f.candidates = candidates_.get();
     f.nodes = nodes_.get();
     f.free_nodes = free_nodes_.get();
@@ -271,7 +269,6 @@ class CudaExtractor::Impl {
       f.out_header[i] = plan_.out_header[i];
       f.out_keypoints[i] = plan_.out_keypoints[i];
       f.out_descriptors[i] = plan_.out_descriptors[i];
-      f.out_capacity[i] = plan_.out_capacity[i];
     }
     f.ini_threshold = config_.ini_th_fast;
     f.min_threshold = config_.min_th_fast;
@@ -385,7 +382,7 @@ class CudaExtractor::Impl {
   DeviceBuffer<std::uint8_t> image_arena_, blurred_;
   DeviceBuffer<std::int16_t> scores_;
   DeviceBuffer<arith::Candidate> slots_, candidates_, keypoints_;
-  DeviceBuffer<int> cell_counts_, cell_thresholds_, free_nodes_, keys_, scratch_, selected_;
+  DeviceBuffer<int> cell_counts_, free_nodes_, keys_, scratch_, selected_;
   DeviceBuffer<int> level_counts_, output_slots_;
   DeviceBuffer<arith::OctreeNode> nodes_;
   DeviceBuffer<arith::OctreeExpansion> expand_, pending_list_;

@@ -20,7 +20,6 @@ struct DeviceFrame {
   std::int16_t* scores;
   arith::Candidate* slots;         // per-cell survivors
   int* cell_counts;
-  int* cell_thresholds;            // the threshold each cell used (diagnostics)
   arith::Candidate* candidates;    // per-level gathered candidate lists
   arith::OctreeNode* nodes;
   int* free_nodes;
@@ -37,7 +36,6 @@ struct DeviceFrame {
   int* output_slots;
   std::uint8_t* output;
   long long out_header[kMaxImages], out_keypoints[kMaxImages], out_descriptors[kMaxImages];
-  int out_capacity[kMaxImages];
   int ini_threshold, min_threshold;
   arith::OffsetRounding rounding;
 };

@@ -67,7 +67,6 @@ __global__ void fast_cell_kernel(DeviceFrame f) {
   }
   if (threadIdx.x == 0) {
     f.cell_counts[blockIdx.x] = base < cell.slot_capacity ? base : cell.slot_capacity;
-    f.cell_thresholds[blockIdx.x] = t;
     if (base > cell.slot_capacity)
       atomicExch(reinterpret_cast<int*>(f.output + f.out_header[0]) + 2, kCellCapacity);
   }

@@ -16,7 +16,7 @@ int max_survivors(const arith::PixelZone& z) {
 
 }  // namespace
 
-FramePlan make_frame_plan(const ExtractorConfig& config, const ScaleTables& scales,
+FramePlan make_frame_plan(const ScaleTables& scales,
                           const std::vector<cv::Size>& image_sizes) {
   if (image_sizes.empty() || image_sizes.size() > kMaxImages)
     throw std::invalid_argument("orbgpu: a frame holds one or two images");
@@ -130,7 +130,6 @@ FramePlan make_frame_plan(const ExtractorConfig& config, const ScaleTables& scal
   for (int i = 0; i < p.images; ++i) {
     int cap = 0;
     for (int l = 0; l < p.nlevels; ++l) cap += p.level(i, l).keypoint_capacity;
-    p.out_capacity.push_back(cap);
     p.out_header.push_back(out);
     out += static_cast<long long>(sizeof(OutHeader));
     p.out_keypoints.push_back(out);
@@ -139,7 +138,6 @@ FramePlan make_frame_plan(const ExtractorConfig& config, const ScaleTables& scal
     out = align(out + static_cast<long long>(cap) * 32, 16);
   }
   p.output_bytes = std::max<long long>(out, 16);
-  (void)config;
   return p;
 }
 

@@ -85,7 +85,6 @@ struct FramePlan {
 
   // Output (the per-frame download): per image a header, keypoints and descriptors.
   std::vector<long long> out_header, out_keypoints, out_descriptors;  // byte offsets
-  std::vector<int> out_capacity;
   long long output_bytes = 0;
 
   const DeviceLevel& level(int image, int l) const { return levels[image * nlevels + l]; }
@@ -94,7 +93,7 @@ struct FramePlan {
 // Byte offset of level 0 of image i inside the input upload.
 inline constexpr long long kParamsBytes = 256;
 
-FramePlan make_frame_plan(const ExtractorConfig& config, const ScaleTables& scales,
+FramePlan make_frame_plan(const ScaleTables& scales,
                           const std::vector<cv::Size>& image_sizes);
 
 }  // namespace orbgpu::cuda

@@ -49,7 +49,7 @@ void make_border(const cv::Mat& source, cv::Mat& padded, int border, bool isolat
   // Without BORDER_ISOLATED the border takes the parent image's real pixels where a sub-view
   // has neighbours, and reflects only beyond them (what cv::copyMakeBorder does).
   cv::Mat region = source;
-  int top = border, bottom = border, left = border, right = border;
+  int top = border, left = border;  // border rows/columns still to reflect above and left
   if (!isolated && source.isSubmatrix()) {
     cv::Size whole;
     cv::Point ofs;
@@ -58,12 +58,9 @@ void make_border(const cv::Mat& source, cv::Mat& padded, int border, bool isolat
     const int dbottom = std::min(whole.height - source.rows - ofs.y, border);
     const int dleft = std::min(ofs.x, border);
     const int dright = std::min(whole.width - source.cols - ofs.x, border);
-    region = source;  // header copy; adjustROI moves only this header
     region.adjustROI(dtop, dbottom, dleft, dright);
     top -= dtop;
-    bottom -= dbottom;
     left -= dleft;
-    right -= dright;
   }
   // Read every source pixel before writing: `source` may be a view into `padded`.
   const cv::Mat copy = region.clone();
@@ -72,8 +69,6 @@ void make_border(const cv::Mat& source, cv::Mat& padded, int border, bool isolat
     std::uint8_t* out = padded.ptr<std::uint8_t>(y);
     for (int x = 0; x < padded.cols; ++x) out[x] = src_row[arith::reflect101(x - left, copy.cols)];
   }
-  (void)bottom;
-  (void)right;
 }
 
 void fast_window(const cv::Mat& window, int threshold, std::vector<arith::Candidate>& out) {
