@@ -18,6 +18,10 @@ if [[ $what == tests || $what == all ]]; then
   ORBGPU_OCTREE=sequential timeout 120 .device/run orbgpu_cuda_tests --gtest_filter='CudaStages.*:CudaApi.Stereo*' \
     --gtest_brief=1 > "$out/cuda_tests_sequential_octree.log" 2>&1
   echo "sequential-quadtree kernel: exit $?"; tail -3 "$out/cuda_tests_sequential_octree.log"
+  if [[ -x .device/bin/orbgpu_orbslam3_device_tests ]]; then
+    timeout 200 .device/run orbgpu_orbslam3_device_tests --gtest_brief=1 > "$out/adapter_tests.log" 2>&1
+    echo "adapter tests exit: $?"; grep -E "Failure|FAILED|PASSED|SKIPPED|tests ran" "$out/adapter_tests.log" | cut -c1-240 | head -20
+  fi
 fi
 if [[ $what == sanitize || $what == all ]]; then
   filter='CudaApi.StereoPair*:CudaApi.Asynchronous*:CudaApi.DeviceMemoryInput:CudaStages.TexturedImage:All/CudaGolden.*/stereo_box'

@@ -19,6 +19,21 @@ target_link_libraries(orbgpu_orbslam3_tests PRIVATE orbgpu_orbslam3_frame_like o
   orbgpu_test_support opencv_imgcodecs GTest::gtest_main Threads::Threads)
 gtest_discover_tests(orbgpu_orbslam3_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
 
+# The same tests without opencv_imgcodecs, whose library closure is too large to carry to a GPU
+# machine: they read the images as PGM from ORBGPU_TEST_IMAGE_DIR (see scripts/gpu-run.sh).
+# CTest runs the imgcodecs build above; this one exists for the GPU run.
+add_executable(orbgpu_orbslam3_device_tests EXCLUDE_FROM_ALL
+  test_backend_choice.cpp
+  test_interface.cpp
+  test_mono_golden.cpp
+  test_pyramid.cpp
+  test_stereo_golden.cpp)
+target_include_directories(orbgpu_orbslam3_device_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(orbgpu_orbslam3_device_tests PRIVATE orbgpu_orbslam3_frame_like
+  orbgpu_orbslam3 orbgpu_test_support GTest::gtest_main Threads::Threads)
+set_target_properties(orbgpu_orbslam3_device_tests PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
 # The exported package, installed and used the way the README tells ORB-SLAM3 to use it.
 add_test(NAME AdapterInstalledPackage
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
