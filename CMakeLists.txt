@@ -14,6 +14,9 @@ option(ORBGPU_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(ORBGPU_BUILD_TOOLS "Build the command-line tools" ON)
 option(ORBGPU_ENABLE_CUDA "Build the Cuda backend when nvcc is found" ON)
 option(ORBGPU_BUILD_SYNTH "Build the synthetic dataset generator and the EuRoC reader" ON)
+# OFF keeps OpenCV's imgcodecs and videoio (and their large library closures) out of orbgpu-agree:
+# it then reads PGM frames only, takes no video and writes no PNG figures.
+option(ORBGPU_IMAGE_CODECS "Decode and write compressed images and video in the tools" ON)
 
 # CUDA is enabled whenever nvcc exists, so the kernels compile in CI even without a GPU.
 include(CheckLanguage)

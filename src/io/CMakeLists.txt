@@ -9,9 +9,14 @@ add_library(orbgpu_io STATIC
   euroc_csv.cpp
   euroc_sequence.cpp
   image_loading.cpp
+  pgm_image.cpp
   sensor_calibration.cpp
   sensor_yaml.cpp)
 target_include_directories(orbgpu_io PUBLIC ${ORBGPU_SOURCE_DIR}/include)
-target_link_libraries(orbgpu_io PUBLIC ${OpenCV_LIBS})
+target_link_libraries(orbgpu_io PUBLIC opencv_core)
+if(ORBGPU_IMAGE_CODECS)
+  target_link_libraries(orbgpu_io PRIVATE opencv_imgcodecs)
+  target_compile_definitions(orbgpu_io PRIVATE ORBGPU_IO_IMAGE_CODECS)
+endif()
 target_compile_features(orbgpu_io PUBLIC cxx_std_17)
 set_target_properties(orbgpu_io PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -3,6 +3,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
 
 #include "orbgpu/io/euroc.hpp"
 #include "synth/sequence_simulator.hpp"
@@ -151,6 +152,33 @@ TEST_F(GeneratedSequence, CorruptImageNamesTheFile) {
   write_text(image, "this is not a png");
   expect_dataset_error([&] { sequence.load_image(0, 2); }, image);
   EXPECT_THROW(sequence.load_image(0, 99), std::out_of_range);
+}
+
+// A PGM as the netpbm format allows it: comments and any whitespace between header fields.
+TEST(PgmImage, ReadsHeaderCommentsAndEqualsTheWrittenPixels) {
+  const TempDir dir;
+  const fs::path file = dir.path() / "frame.PGM";
+  cv::Mat expected(3, 5, CV_8UC1);
+  for (int i = 0; i < 15; ++i) expected.data[i] = static_cast<uchar>(i * 17);
+  write_text(file, "P5\n# written by a test\n5  3\n# max\n255\n" +
+                       std::string(reinterpret_cast<const char*>(expected.data), 15));
+  for (const cv::Mat& image : {read_pgm(file), load_gray_image(file)}) {
+    ASSERT_EQ(image.type(), CV_8UC1);
+    ASSERT_EQ(image.size(), expected.size());
+    EXPECT_EQ(cv::countNonZero(image != expected), 0);
+  }
+}
+
+TEST(PgmImage, DamagedFilesNameTheFile) {
+  const TempDir dir;
+  const fs::path file = dir.path() / "bad.pgm";
+  for (const std::string text : {"P6\n2 2\n255\nabcdabcdabcd", "P5\n2 x\n255\nabcd", "P5\n2 2\n65535\nabcdabcd",
+                                 "P5\n0 2\n255\n", "P5\n99999 2\n255\n", "P5\n2 2\n255\nabc", "P5"}) {
+    write_text(file, text);
+    expect_dataset_error([&] { read_pgm(file); }, file);
+    expect_dataset_error([&] { load_gray_image(file); }, file);
+  }
+  expect_dataset_error([&] { read_pgm(dir.path() / "missing.pgm"); }, dir.path() / "missing.pgm");
 }
 
 TEST(EurocReader, MissingDirectoriesAreReported) {

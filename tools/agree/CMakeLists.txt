@@ -28,9 +28,14 @@ add_executable(orbgpu-agree
   overlay_figure.cpp
   percent_text.cpp
   progress_bar.cpp
-  summary_table.cpp
-  video_frames.cpp)
-target_link_libraries(orbgpu-agree PRIVATE orbgpu_tool_common orbgpu_agree orbgpu_io opencv_imgcodecs opencv_videoio
-                      CLI11::CLI11 nlohmann_json::nlohmann_json)
+  summary_table.cpp)
+target_link_libraries(orbgpu-agree PRIVATE orbgpu_tool_common orbgpu_agree orbgpu_io CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
+if(ORBGPU_IMAGE_CODECS)
+  target_sources(orbgpu-agree PRIVATE png_files.cpp video_frames.cpp)
+  target_link_libraries(orbgpu-agree PRIVATE opencv_imgcodecs opencv_videoio)
+else()
+  target_sources(orbgpu-agree PRIVATE no_codecs.cpp)
+endif()
 target_compile_options(orbgpu-agree PRIVATE -Wall -Wextra)
 set_target_properties(orbgpu-agree PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

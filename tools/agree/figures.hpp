@@ -1,5 +1,6 @@
 #pragma once
 // The PNG figures of --out-dir, drawn with OpenCV's drawing functions.
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -16,5 +17,10 @@ cv::Mat draw_agreement_plot(const std::vector<FrameRecord>& frames, const std::s
 // The frame with its keypoints: green where both sides agree exactly (keypoint and
 // descriptor), red where they differ or one side lacks it; circles sized by keypoint size.
 cv::Mat draw_overlay(const OverlayFrame& frame);
+
+// False in builds configured with ORBGPU_IMAGE_CODECS=OFF, which draw no figures.
+bool can_write_png();
+// Encodes img as PNG; throws ToolError (usage) when it cannot.
+void write_png(const std::filesystem::path& file, const cv::Mat& img);
 
 }  // namespace orbgpu::agree

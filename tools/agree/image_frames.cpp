@@ -1,10 +1,9 @@
 // Frames of an image folder, or a single image.
 #include <filesystem>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "frame_source.hpp"
 #include "common/image_files.hpp"
+#include "orbgpu/io/euroc.hpp"
 #include "tool_error.hpp"
 
 namespace orbgpu::agree {
@@ -36,10 +35,9 @@ class ImageFrames : public FrameSource {
     image.name = file.filename().string();
     image.dump_name = file.stem().string() + ".tsv";
     try {
-      image.gray = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);
-      if (image.gray.empty()) image.problem = "cannot decode image '" + file.string() + "' (missing, corrupt or unsupported)";
-    } catch (const cv::Exception& e) {
-      image.problem = "cannot decode image '" + file.string() + "': " + e.what();
+      image.gray = io::load_gray_image(file);
+    } catch (const io::DatasetError& e) {
+      image.problem = e.what();
     }
     return InputFrame{{image}};
   }

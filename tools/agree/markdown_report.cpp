@@ -7,8 +7,6 @@
 #include <numeric>
 #include <sstream>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "figures.hpp"
 #include "percent_text.hpp"
 #include "tool_error.hpp"
@@ -98,19 +96,10 @@ void frames_table(std::ostringstream& out, const std::vector<FrameRecord>& frame
   out << "\n";
 }
 
-void write_png(const fs::path& file, const cv::Mat& img) {
-  bool written = false;
-  try {
-    written = cv::imwrite(file.string(), img);
-  } catch (const cv::Exception& e) {
-    usage_error("cannot write '" + file.string() + "': " + e.what());
-  }
-  if (!written) usage_error("cannot write '" + file.string() + "'");
-}
-
 }  // namespace
 
-std::string markdown_report(const ComparisonRun& run, const AgreeOptions& options, bool has_overlay) {
+std::string markdown_report(const ComparisonRun& run, const AgreeOptions& options, bool with_figures) {
+  const bool has_overlay = with_figures && run.overlay.has_value();
   const FrameAgreement& t = run.accumulator.total();
   std::ostringstream out;
   out << "# ORB extractor agreement: " << run.candidate_label << " against " << run.reference_label << "\n\n";
@@ -132,7 +121,12 @@ std::string markdown_report(const ComparisonRun& run, const AgreeOptions& option
   figures_table(out, t);
   out << "Keypoint figures divide by the larger keypoint count of each frame, descriptor figures by the number of "
          "position-matched keypoints; totals add the counts of all frames. Floats are compared bitwise.\n\n";
-  out << "## Per frame\n\n![Per-frame agreement](agreement.png)\n\n";
+  out << "## Per frame\n\n";
+  if (with_figures) {
+    out << "![Per-frame agreement](agreement.png)\n\n";
+  } else {
+    out << "No figures: this orbgpu-agree was built with ORBGPU_IMAGE_CODECS=OFF.\n\n";
+  }
   frames_table(out, run.accumulator.frames());
   if (has_overlay) {
     out << "## Overlay of " << (run.overlay->identical_row_rate < 1.0 ? "the least exact frame, " : "the first frame, ")
@@ -166,15 +160,17 @@ void write_report_dir(const std::string& dir, const ComparisonRun& run, const Ag
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir, ec)) usage_error("cannot create the report folder '" + dir + "'");
   const fs::path root(dir);
-  write_png(root / "agreement.png",
-            draw_agreement_plot(run.accumulator.frames(),
-                                "Per-frame agreement: " + run.candidate_label + " against " + run.reference_label));
-  const bool has_overlay = run.overlay.has_value();
-  if (has_overlay) write_png(root / "overlay.png", draw_overlay(*run.overlay));
+  const bool with_figures = can_write_png();
+  if (with_figures) {
+    write_png(root / "agreement.png",
+              draw_agreement_plot(run.accumulator.frames(),
+                                  "Per-frame agreement: " + run.candidate_label + " against " + run.reference_label));
+    if (run.overlay) write_png(root / "overlay.png", draw_overlay(*run.overlay));
+  }
   const fs::path report = root / "report.md";
   std::ofstream out(report);
   if (!out) usage_error("cannot write '" + report.string() + "'");
-  out << markdown_report(run, options, has_overlay);
+  out << markdown_report(run, options, with_figures);
   if (!out) usage_error("error writing '" + report.string() + "'");
 }
 

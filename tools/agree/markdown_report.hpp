@@ -7,9 +7,11 @@
 
 namespace orbgpu::agree {
 
-std::string markdown_report(const ComparisonRun& run, const AgreeOptions& options, bool has_overlay);
+// with_figures: whether agreement.png (and overlay.png where the run has an overlay) exist.
+std::string markdown_report(const ComparisonRun& run, const AgreeOptions& options, bool with_figures);
 
-// Writes report.md, agreement.png and overlay.png; throws ToolError (usage) when it cannot.
+// Writes report.md, agreement.png and overlay.png (figures only where can_write_png());
+// throws ToolError (usage) when it cannot.
 void write_report_dir(const std::string& dir, const ComparisonRun& run, const AgreeOptions& options);
 
 }  // namespace orbgpu::agree

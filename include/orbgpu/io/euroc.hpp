@@ -139,7 +139,12 @@ std::vector<GroundTruthState> read_ground_truth_csv(const std::filesystem::path&
 /// Accepts EuRoC's plain YAML as well as OpenCV's "%YAML:1.0" files.
 CameraCalibration read_camera_yaml(const std::filesystem::path& yaml);
 ImuCalibration read_imu_yaml(const std::filesystem::path& yaml);
-/// Decodes an 8-bit grayscale image; throws DatasetError if missing or corrupt.
+/// Decodes an 8-bit grayscale image (color images are converted); throws DatasetError if
+/// missing or corrupt. PGM is always read; other formats need ORBGPU_IMAGE_CODECS=ON.
 cv::Mat load_gray_image(const std::filesystem::path& file);
+/// Decodes a binary 8-bit PGM (P5, header comments allowed); throws DatasetError otherwise.
+cv::Mat read_pgm(const std::filesystem::path& file);
+/// False in builds configured with ORBGPU_IMAGE_CODECS=OFF, which read PGM only.
+bool can_decode_compressed_images();
 
 }  // namespace orbgpu::io
