@@ -15,7 +15,7 @@ def main():
     ctx = data.get("context", {})
     rows = {}
     for b in data["benchmarks"]:
-        m = re.match(r"(EndToEnd|Throughput|CudaStage)/([^/]+)/([^/]+)(?:/(\d+))?", b["name"])
+        m = re.match(r"(EndToEnd|Throughput|CudaStage|ReferenceStage|PortableStage)/([^/]+)/([^/]+)(?:/(\d+))?", b["name"])
         if not m or b.get("error_occurred"):
             continue
         kind, what, res, arg = m.groups()
@@ -42,23 +42,37 @@ def main():
         fps = lambda v: f"{v[1]['fps']:.0f}" if v and "fps" in v[1] else "-"
         print(f"| {res} | {fmt(ref)} | {fmt(port)} | {fmt(gpu_f)} | {ratio} | {fmt(stereo)} | {fps(allc)} | {fps(thr)} |")
 
-    stages = [(res, r) for res, r in rows.items() if any(k[0] == "CudaStage" for k in r)]
-    if stages:
-        names = []
-        for _, r in stages:
-            for k in r:
-                if k[0] == "CudaStage" and k[1] not in names:
-                    names.append(k[1])
-        print("\nPer-stage device time of one frame (CUDA events, mean of 50 frames), microseconds:\n")
-        print("| stage | " + " | ".join(res for res, _ in stages) + " |")
-        print("|---|" + "---|" * len(stages))
-        for n in names:
-            cells = []
-            for _, r in stages:
-                v = r.get(("CudaStage", n, None))
-                cells.append(f"{v[0] * 1e3:.1f}" if v else "-")
-            print(f"| {n} | " + " | ".join(cells) + " |")
+    stage_names = ["upload", "pyramid", "fast", "octree", "orientation", "blur", "descriptors",
+                   "orientation+descriptors", "assembly", "download"]
+    for res, r in rows.items():
+        if not any(k[0].endswith("Stage") for k in r):
+            continue
+        print(f"\nPer-stage time of one {res} frame, microseconds (Cuda: device time from CUDA events, "
+              "pipeline without its graph; CPU: wall clock, one thread):\n")
+        print("| stage | Cuda | Reference | Reference / Cuda | Portable |")
+        print("|---|---:|---:|---:|---:|")
 
+        def stage_us(kind, name):
+            v = r.get((kind, name, None))
+            if v:
+                return v[0] * 1e3
+            if kind != "CudaStage" and name == "orientation+descriptors":
+                parts = [r.get((kind, p, None)) for p in ("orientation", "descriptors")]
+                if all(parts):
+                    return sum(p[0] for p in parts) * 1e3
+            return None
+
+        for n in stage_names:
+            cuda, ref, port = (stage_us(k, n) for k in ("CudaStage", "ReferenceStage", "PortableStage"))
+            if cuda is None and ref is None and port is None:
+                continue
+            if cuda is None and n in ("orientation", "descriptors"):
+                cuda_text = "(fused)"
+            else:
+                cuda_text = f"{cuda:.1f}" if cuda is not None else "-"
+            ratio = f"{ref / cuda:.0f}x" if cuda and ref else "-"
+            fmt = lambda v: f"{v:.1f}" if v is not None else "-"
+            print(f"| {n} | {cuda_text} | {fmt(ref)} | {ratio} | {fmt(port)} |")
 
 if __name__ == "__main__":
     main()

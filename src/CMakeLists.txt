@@ -3,6 +3,7 @@ set(ORBGPU_SOURCES
   common/extractor.cpp
   common/extractor_config.cpp
   common/host_pipeline.cpp
+  common/host_stage_times.cpp
   common/input_checks.cpp
   common/scale_tables.cpp
   cpu_reference/reference_primitives.cpp

@@ -1,5 +1,7 @@
 #include "host_pipeline.hpp"
 
+#include <optional>
+
 #include "orbgpu/arith/brief.hpp"
 #include "orbgpu/arith/brief_pattern.hpp"
 #include "orbgpu/arith/cell_grid.hpp"
@@ -26,6 +28,7 @@ HostPipeline::HostPipeline(const ExtractorConfig& config,
 std::vector<cv::Mat> HostPipeline::pyramid() const { return levels_; }
 
 void HostPipeline::build_pyramid(const cv::Mat& image) {
+  const ScopedStageTime timed(times_, &HostStageTimes::pyramid);
   const int n = scales_.levels();
   padded_.resize(n);
   levels_.resize(n);
@@ -55,6 +58,7 @@ std::vector<cv::KeyPoint> HostPipeline::detect_and_distribute(int level) const {
   // Candidates in ORB-SLAM3's order: cells row-major, FAST's order inside a cell.
   std::vector<arith::Candidate> candidates;
   std::vector<arith::Candidate> cell;
+  std::optional<ScopedStageTime> timed(std::in_place, times_, &HostStageTimes::fast);
   for (int i = 0; i < grid.rows; ++i) {
     for (int j = 0; j < grid.cols; ++j) {
       const arith::CellWindow w = arith::cell_window(grid, i, j);
@@ -71,6 +75,7 @@ std::vector<cv::KeyPoint> HostPipeline::detect_and_distribute(int level) const {
     }
   }
 
+  timed.emplace(times_, &HostStageTimes::octree);
   const int n = static_cast<int>(candidates.size());
   const int n_ini = arith::octree_initial_nodes(grid.max_x - grid.min_x, grid.max_y - grid.min_y);
   std::vector<arith::OctreeNode> nodes(arith::octree_node_capacity(n, n_ini));
@@ -83,6 +88,7 @@ std::vector<cv::KeyPoint> HostPipeline::detect_and_distribute(int level) const {
                                             grid.min_y, grid.max_y,
                                             scales_.features_per_level[level], ws, selected.data());
 
+  timed.emplace(times_, &HostStageTimes::orientation);
   std::vector<cv::KeyPoint> keypoints;
   keypoints.reserve(kept);
   const float size = static_cast<float>(scales_.patch_sizes[level]);
@@ -100,9 +106,11 @@ std::vector<cv::KeyPoint> HostPipeline::detect_and_distribute(int level) const {
 
 void HostPipeline::compute_descriptors(int level, const std::vector<cv::KeyPoint>& keypoints,
                                        cv::Mat& descriptors) const {
+  std::optional<ScopedStageTime> timed(std::in_place, times_, &HostStageTimes::blur);
   const cv::Mat standalone = levels_[level].clone();
   cv::Mat blurred;
   prim_->gaussian_blur(standalone, blurred);
+  timed.emplace(times_, &HostStageTimes::descriptors);
   descriptors.create(static_cast<int>(keypoints.size()), arith::kDescriptorBytes, CV_8U);
   const arith::OffsetRounding rounding = to_arith(config_.rounding);
   for (size_t i = 0; i < keypoints.size(); ++i) {
@@ -135,6 +143,7 @@ Features HostPipeline::extract(const cv::Mat& gray, LappingArea lapping) {
     if (per_level[l].empty()) continue;
     cv::Mat desc;
     compute_descriptors(l, per_level[l], desc);
+    const ScopedStageTime timed(times_, &HostStageTimes::assembly);
     const float scale = scales_.scale_factors[l];
     for (size_t i = 0; i < per_level[l].size(); ++i) {
       cv::KeyPoint k = per_level[l][i];

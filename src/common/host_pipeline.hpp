@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "backend_impl.hpp"
+#include "host_stage_times.hpp"
 #include "orbgpu/extractor_config.hpp"
 #include "orbgpu/scale_tables.hpp"
 #include "stage_primitives.hpp"
@@ -16,6 +17,8 @@ class HostPipeline final : public BackendImpl {
 
   Features extract(const cv::Mat& gray, LappingArea lapping) override;
   std::vector<cv::Mat> pyramid() const override;
+  // Stage times of later extractions are added to *times (null: not timed).
+  void time_stages(HostStageTimes* times) { times_ = times; }
 
  private:
   void build_pyramid(const cv::Mat& image);
@@ -28,6 +31,7 @@ class HostPipeline final : public BackendImpl {
   std::unique_ptr<StagePrimitives> prim_;
   std::vector<cv::Mat> padded_;  // (w + 38) x (h + 38) per level
   std::vector<cv::Mat> levels_;  // interior views of padded_
+  HostStageTimes* times_ = nullptr;
 };
 
 }  // namespace orbgpu
