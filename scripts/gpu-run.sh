@@ -15,7 +15,7 @@ nvidia-smi --query-gpu=name,driver_version,memory.total,clocks.max.sm --format=c
 nproc | sed 's/^/cpu cores: /' | tee -a "$out/gpu.txt"
 grep -m1 'model name' /proc/cpuinfo | tee -a "$out/gpu.txt"
 if wants tests; then
-  timeout 130 .device/run orbgpu_cuda_tests --gtest_brief=1 > "$out/cuda_tests.log" 2>&1
+  timeout 120 .device/run orbgpu_cuda_tests --gtest_brief=1 > "$out/cuda_tests.log" 2>&1
   echo "cuda tests exit: $?"; grep -E "Failure|FAILED|PASSED|SKIPPED|tests ran|Expected|Which is|first at|entry|line [0-9]" "$out/cuda_tests.log" | cut -c1-240 | head -60
   ORBGPU_OCTREE=sequential timeout 30 .device/run orbgpu_cuda_tests --gtest_filter='CudaStages.*:CudaApi.Stereo*' \
     --gtest_brief=1 > "$out/cuda_tests_sequential_octree.log" 2>&1
@@ -35,14 +35,14 @@ if wants agree && [[ -x .device/bin/orbgpu-agree && -f .devdata/euroc.tar.xz ]];
   echo "orbgpu-agree folder (cuda vs reference) exit: $?"; tail -4 "$out/agree_folder.log"
 fi
 if wants bench; then
-  timeout 150 .device/run orbgpu_bench --benchmark_min_time=0.1 --benchmark_out="$out/bench.json" --benchmark_out_format=json \
+  timeout 120 .device/run orbgpu_bench --benchmark_min_time=0.1 --benchmark_out="$out/bench.json" --benchmark_out_format=json \
     > "$out/bench.txt" 2>&1
   echo "bench exit: $?"; grep -E "Cuda|Reference|Portable" "$out/bench.txt" | cut -c1-150
 fi
 if wants sanitize; then
   filter='CudaApi.StereoPair*:CudaApi.Asynchronous*:CudaApi.DeviceMemoryInput:CudaStages.TexturedImage:All/CudaGolden.*/stereo_box'
   for tool in memcheck racecheck; do
-    timeout 60 compute-sanitizer --tool $tool --error-exitcode 9 .device/run orbgpu_cuda_tests \
+    timeout 50 compute-sanitizer --tool $tool --error-exitcode 9 .device/run orbgpu_cuda_tests \
       --gtest_filter="$filter" --gtest_brief=1 > "$out/sanitizer_$tool.log" 2>&1
     echo "compute-sanitizer $tool exit: $?"; grep -E "ERROR SUMMARY|RACECHECK SUMMARY|PASSED|FAILED" "$out/sanitizer_$tool.log" | head -8
   done
