@@ -35,14 +35,14 @@ if wants agree && [[ -x .device/bin/orbgpu-agree && -f .devdata/euroc.tar.xz ]];
   echo "orbgpu-agree folder (cuda vs reference) exit: $?"; tail -4 "$out/agree_folder.log"
 fi
 if wants bench; then
-  timeout 120 .device/run orbgpu_bench --benchmark_min_time=0.1 --benchmark_out="$out/bench.json" --benchmark_out_format=json \
+  timeout 90 .device/run orbgpu_bench --benchmark_min_time=0.1 --benchmark_out="$out/bench.json" --benchmark_out_format=json \
     > "$out/bench.txt" 2>&1
   echo "bench exit: $?"; grep -E "Cuda|Reference|Portable" "$out/bench.txt" | cut -c1-150
 fi
 if wants sanitize; then
   filter='CudaApi.StereoPair*:CudaApi.Asynchronous*:CudaApi.DeviceMemoryInput:CudaStages.TexturedImage:All/CudaGolden.*/stereo_box'
   for tool in memcheck racecheck; do
-    timeout 50 compute-sanitizer --tool $tool --error-exitcode 9 .device/run orbgpu_cuda_tests \
+    timeout 35 compute-sanitizer --tool $tool --error-exitcode 9 .device/run orbgpu_cuda_tests \
       --gtest_filter="$filter" --gtest_brief=1 > "$out/sanitizer_$tool.log" 2>&1
     echo "compute-sanitizer $tool exit: $?"; grep -E "ERROR SUMMARY|RACECHECK SUMMARY|PASSED|FAILED" "$out/sanitizer_$tool.log" | head -8
   done
