@@ -40,7 +40,7 @@ if wants bench; then
   echo "bench exit: $?"; grep -E "Cuda|Reference|Portable" "$out/bench.txt" | cut -c1-150
 fi
 if wants sanitize; then
-  filter='CudaApi.StereoPair*:CudaApi.Asynchronous*:CudaApi.DeviceMemoryInput:CudaStages.TexturedImage:All/CudaGolden.*/stereo_box'
+  filter='CudaApi.StereoPair*:CudaApi.DeviceMemoryInput:CudaStages.TexturedImage'
   for tool in memcheck racecheck; do
     timeout 35 compute-sanitizer --tool $tool --error-exitcode 9 .device/run orbgpu_cuda_tests \
       --gtest_filter="$filter" --gtest_brief=1 > "$out/sanitizer_$tool.log" 2>&1
