@@ -16,8 +16,17 @@ nvidia-smi --query-gpu=name,driver_version,memory.total,clocks.max.sm --format=c
 nproc | sed 's/^/cpu cores: /' | tee -a "$out/gpu.txt"
 grep -m1 'model name' /proc/cpuinfo | tee -a "$out/gpu.txt"
 if wants tests; then
-  timeout 100 .device/run orbgpu_cuda_tests --gtest_brief=1 > "$out/cuda_tests.log" 2>&1
-  echo "cuda tests exit: $?"; grep -E "Failure|FAILED|PASSED|SKIPPED|tests ran|Expected|Which is|first at|entry|line [0-9]" "$out/cuda_tests.log" | cut -c1-240 | head -60
+  # The stage-by-stage checks first: where the output differs they name the first stage that does.
+  # Full gtest output goes to the logs, so a step cut off by its cap still shows what passed.
+  first='ArithOnDevice.*:CudaStages.*'
+  timeout 30 .device/run orbgpu_cuda_tests --gtest_filter="$first" > "$out/cuda_stage_tests.log" 2>&1
+  echo "cuda stage tests exit: $?"
+  timeout 90 .device/run orbgpu_cuda_tests --gtest_filter="-$first" > "$out/cuda_tests.log" 2>&1
+  echo "cuda tests exit: $?"
+  for log in "$out/cuda_stage_tests.log" "$out/cuda_tests.log"; do
+    echo "$(grep -c '^\[       OK \]' "$log") passed, $(grep -c '^\[  FAILED  \].*ms)' "$log") failed, $(grep -c '^\[  SKIPPED \]' "$log") skipped: $log"
+    grep -E "Failure|Expected|Which is|first at|entry|line [0-9]|tests ran" "$log" | cut -c1-240 | head -30
+  done
   if [[ -x .device/bin/orbgpu_orbslam3_device_tests ]]; then
     timeout 30 .device/run orbgpu_orbslam3_device_tests --gtest_brief=1 > "$out/adapter_tests.log" 2>&1
     echo "adapter tests exit: $?"; grep -E "Failure|FAILED|PASSED|SKIPPED|tests ran" "$out/adapter_tests.log" | cut -c1-240 | head -20
