@@ -69,8 +69,8 @@ __global__ void ytap_kernel(int src, int dst, double scale, arith::ResizeYTap* o
   if (i < dst) out[i] = arith::resize_y_tap(i, scale, src);
 }
 
-// Variant 1: the first formulation (sentinels, fully unrolled, imin/imax); 2: the header's
-// comparisons fully unrolled.
+// Variant 1: the first formulation (sentinels, imin/imax), which ptxas of CUDA 13.0 miscompiles
+// for sm_90 (see arith/fast.hpp); 2: the header's comparisons with the arc loop kept rolled.
 __device__ int score_from_d_variant(const int* d, int variant) {
   int best = -1000;
   if (variant == 1) {
@@ -84,6 +84,7 @@ __device__ int score_from_d_variant(const int* d, int variant) {
       best = arith::imax(best, arith::imax(lo, -hi));
     }
   } else {
+#pragma unroll 1
     for (int s = 0; s < 16; ++s) {
       int lo = d[s], hi = d[s];
       for (int j = 1; j < 9; ++j) {

@@ -30,12 +30,12 @@ ORBGPU_HD inline int fast_score(const std::uint8_t* p, int pitch) {
   int d[16];
   for (int k = 0; k < 16; ++k) d[k] = centre - p[fast_ring_dy(k) * pitch + fast_ring_dx(k)];
   int best = -256;
-  // The outer loop stays rolled on the device: with the first, fully unrolled min/max form, the
-  // sm_90 build of CUDA 13.0 gave max|d| - 1 on an H200 although its PTX was right
-  // (tests/cuda/test_arith_on_device.cpp keeps that form as a check).
-#if defined(__CUDA_ARCH__)
-#pragma unroll 1
-#endif
+  // Keep this form (arcs seeded with their first pixel, comparisons, negation applied last).
+  // The first form, seeded with +-1000 sentinels and combined as imax(best, imax(lo, -hi)),
+  // is miscompiled by ptxas of CUDA 13.0 for sm_90: its SASS fuses the arcs into three-input
+  // VIMNMX3 instructions and drops the negation of -hi for 15 of the 16 arcs, which explains
+  // the wrong scores (about max d - 1) an H200 returned. This form's SASS negates all 16
+  // (checked with nvdisasm); tests/cuda/test_arith_on_device.cpp runs both forms on the device.
   for (int s = 0; s < 16; ++s) {
     int lo = d[s], hi = d[s];
     for (int j = 1; j < 9; ++j) {
