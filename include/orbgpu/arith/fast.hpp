@@ -35,7 +35,7 @@ ORBGPU_HD inline int fast_score(const std::uint8_t* p, int pitch) {
   // is miscompiled by ptxas of CUDA 13.0 for sm_90: its SASS fuses the arcs into three-input
   // VIMNMX3 instructions and drops the negation of -hi for 15 of the 16 arcs, which explains
   // the wrong scores (about max d - 1) an H200 returned. This form's SASS negates all 16
-  // (checked with nvdisasm); tests/cuda/test_arith_on_device.cpp runs both forms on the device.
+  // (scripts/sass-dump.sh); tests/cuda/test_arith_on_device.cpp runs both forms on the device.
   for (int s = 0; s < 16; ++s) {
     int lo = d[s], hi = d[s];
     for (int j = 1; j < 9; ++j) {
