@@ -1,7 +1,7 @@
 #include "bench_images.hpp"
 
 #include <cstdlib>
-#include <fstream>
+#include <filesystem>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -9,18 +9,20 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "orbgpu/io/euroc.hpp"
+
 namespace orbgpu::bench {
 namespace {
 
-cv::Mat read_pgm(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string magic;
-  int w = 0, h = 0, maxval = 0;
-  if (!(in >> magic >> w >> h >> maxval) || magic != "P5" || maxval != 255) return {};
-  in.get();
-  cv::Mat img(h, w, CV_8UC1);
-  in.read(reinterpret_cast<char*>(img.data), static_cast<std::streamsize>(w) * h);
-  return in ? img : cv::Mat();
+// The frame in <dir>/<name>.pgm, or an empty Mat where it is missing or unreadable.
+cv::Mat load_if_present(const std::string& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) return {};
+  try {
+    return io::read_pgm(file);
+  } catch (const io::DatasetError&) {
+    return {};
+  }
 }
 
 std::vector<cv::Mat> sources() {
@@ -28,7 +30,7 @@ std::vector<cv::Mat> sources() {
   const std::string dir = env ? env : ORBGPU_BENCH_IMAGE_DIR;
   std::vector<cv::Mat> out;
   for (const char* name : {"left01", "graf1", "building", "home", "baboon", "aloeL", "box_in_scene", "messi5"}) {
-    cv::Mat m = read_pgm(dir + "/" + name + ".pgm");
+    cv::Mat m = load_if_present(dir + "/" + name + ".pgm");
     if (!m.empty()) out.push_back(m);
   }
   if (out.empty())

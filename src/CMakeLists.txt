@@ -32,6 +32,4 @@ if(ORBGPU_WITH_CUDA)
   target_compile_definitions(orbgpu PUBLIC ORBGPU_WITH_CUDA=1)
 endif()
 
-if(ORBGPU_BUILD_SYNTH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
-  add_subdirectory(io)
-endif()
+add_subdirectory(io)  # orbgpu_io: the EuRoC reader and image loading of the tools, tests and benchmarks

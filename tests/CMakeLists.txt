@@ -14,7 +14,7 @@ set(ORBGPU_TEST_IMAGE_DIR /usr/share/doc/opencv-doc/examples/data CACHE PATH
 
 add_library(orbgpu_test_support STATIC support/test_images.cpp support/golden.cpp)
 target_include_directories(orbgpu_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(orbgpu_test_support PUBLIC orbgpu GTest::gtest)
+target_link_libraries(orbgpu_test_support PUBLIC orbgpu orbgpu_io GTest::gtest)
 target_compile_definitions(orbgpu_test_support PUBLIC
   ORBGPU_GOLDEN_DIR="${ORBGPU_GOLDEN_DIR}"
   ORBGPU_TEST_IMAGE_DIR="${ORBGPU_TEST_IMAGE_DIR}"

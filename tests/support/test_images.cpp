@@ -1,9 +1,10 @@
 #include "support/test_images.hpp"
 
 #include <cstdlib>
-#include <fstream>
 #include <stdexcept>
 #include <sys/stat.h>
+
+#include "orbgpu/io/euroc.hpp"
 
 namespace orbgpu::test {
 namespace {
@@ -24,23 +25,9 @@ std::string image_dir() {
   return ORBGPU_TEST_IMAGE_DIR;
 }
 
-cv::Mat read_pgm(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open " + path);
-  std::string magic;
-  int w = 0, h = 0, maxval = 0;
-  in >> magic >> w >> h >> maxval;
-  if (magic != "P5" || w <= 0 || h <= 0 || maxval != 255) throw std::runtime_error("not an 8-bit binary PGM: " + path);
-  in.get();
-  cv::Mat img(h, w, CV_8UC1);
-  in.read(reinterpret_cast<char*>(img.data), static_cast<std::streamsize>(w) * h);
-  if (!in) throw std::runtime_error("truncated PGM: " + path);
-  return img;
-}
-
 cv::Mat load_image(const std::string& name) {
   const std::string base = image_dir() + "/" + name;
-  if (exists(base + ".pgm")) return read_pgm(base + ".pgm");
+  if (exists(base + ".pgm")) return io::read_pgm(base + ".pgm");
   if (g_decoder) {
     for (const char* ext : {".jpg", ".png"})
       if (exists(base + ext)) return g_decoder(base + ext);

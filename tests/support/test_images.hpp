@@ -13,7 +13,6 @@ std::string image_dir();
 // <dir>/<name>.jpg or .png with cv::imread(IMREAD_GRAYSCALE) if this binary can decode them.
 // Returns an empty Mat when none is found.
 cv::Mat load_image(const std::string& name);
-cv::Mat read_pgm(const std::string& path);
 
 // Registered by binaries that link opencv_imgcodecs (see test_images_imgcodecs.cpp).
 using ImageDecoder = cv::Mat (*)(const std::string& path);

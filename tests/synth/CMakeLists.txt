@@ -5,9 +5,6 @@ endif()
 if(NOT TARGET orbgpu_synth_lib)  # the tools may be disabled in this build
   add_subdirectory(${ORBGPU_SOURCE_DIR}/tools/synth ${CMAKE_CURRENT_BINARY_DIR}/synth_tool)
 endif()
-if(NOT TARGET orbgpu_io)
-  add_subdirectory(${ORBGPU_SOURCE_DIR}/src/io ${CMAKE_CURRENT_BINARY_DIR}/io)
-endif()
 include(GoogleTest)
 
 add_executable(orbgpu_synth_tests

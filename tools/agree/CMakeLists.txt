@@ -3,9 +3,6 @@ if(NOT TARGET CLI11::CLI11)
   find_package(CLI11 CONFIG REQUIRED)
 endif()
 find_package(nlohmann_json CONFIG REQUIRED)
-if(NOT TARGET orbgpu_io)  # built by src/io only with ORBGPU_BUILD_SYNTH
-  add_subdirectory(${PROJECT_SOURCE_DIR}/src/io ${CMAKE_CURRENT_BINARY_DIR}/io)
-endif()
 
 file(GLOB ORBGPU_AGREE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/agree/*.cpp)
 add_library(orbgpu_agree STATIC ${ORBGPU_AGREE_SOURCES})
