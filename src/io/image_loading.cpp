@@ -18,14 +18,6 @@ bool has_pgm_extension(const std::filesystem::path& file) {
 
 }  // namespace
 
-bool can_decode_compressed_images() {
-#ifdef ORBGPU_IO_IMAGE_CODECS
-  return true;
-#else
-  return false;
-#endif
-}
-
 cv::Mat load_gray_image(const std::filesystem::path& file) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error)) {

@@ -144,7 +144,5 @@ ImuCalibration read_imu_yaml(const std::filesystem::path& yaml);
 cv::Mat load_gray_image(const std::filesystem::path& file);
 /// Decodes a binary 8-bit PGM (P5, header comments allowed); throws DatasetError otherwise.
 cv::Mat read_pgm(const std::filesystem::path& file);
-/// False in builds configured with ORBGPU_IMAGE_CODECS=OFF, which read PGM only.
-bool can_decode_compressed_images();
 
 }  // namespace orbgpu::io
