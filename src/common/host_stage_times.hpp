@@ -16,11 +16,13 @@ struct HostStageTimes {
   double pyramid = 0, fast = 0, octree = 0, orientation = 0, blur = 0, descriptors = 0, assembly = 0;
 };
 
-// Adds the time from its construction to its destruction to one field (nothing when null).
+// Adds the time from its construction to its destruction to one field; with null times it
+// does nothing, not even read the clock (it sits in every host extraction).
 class ScopedStageTime {
  public:
-  ScopedStageTime(HostStageTimes* times, double HostStageTimes::*field)
-      : times_(times), field_(field), start_(std::chrono::steady_clock::now()) {}
+  ScopedStageTime(HostStageTimes* times, double HostStageTimes::*field) : times_(times), field_(field) {
+    if (times_) start_ = std::chrono::steady_clock::now();
+  }
   ~ScopedStageTime() {
     if (times_) times_->*field_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
