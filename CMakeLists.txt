@@ -17,6 +17,9 @@ option(ORBGPU_BUILD_SYNTH "Build the synthetic dataset generator and the EuRoC r
 # OFF keeps OpenCV's imgcodecs and videoio (and their large library closures) out of orbgpu-agree:
 # it then reads PGM frames only, takes no video and writes no PNG figures.
 option(ORBGPU_IMAGE_CODECS "Decode and write compressed images and video in the tools" ON)
+# A Python virtual environment with evo, pytest and NumPy (scripts/python-env.sh makes it);
+# tests that need it are registered only when it exists.
+set(ORBGPU_PYTHON_ENV "" CACHE PATH "Python virtual environment of the tests (scripts/python-env.sh)")
 
 # CUDA is enabled whenever nvcc exists, so the kernels compile in CI even without a GPU.
 include(CheckLanguage)

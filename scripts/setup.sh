@@ -6,7 +6,8 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build}
 packages=(build-essential cmake pkg-config libopencv-dev opencv-doc libeigen3-dev libcli11-dev
-          nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev xz-utils)
+          nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev xz-utils libceres-dev
+          clang libclang-rt-14-dev python3-dev python3-venv)
 missing=()
 for p in "${packages[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if [ ${#missing[@]} -gt 0 ]; then
@@ -19,5 +20,8 @@ fi
 # nvcc is optional: without it orbgpu builds the CPU backends only.
 if ! command -v nvcc >/dev/null 2>&1 && [ -x /usr/local/cuda/bin/nvcc ]; then export PATH=/usr/local/cuda/bin:$PATH; fi
 jobs=$(nproc)
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release ${ORBGPU_CMAKE_ARGS:-} >/dev/null
+# The Python tools the tests compare against (evo) and the bindings' build and test needs.
+"$here/scripts/python-env.sh" "$build/pyenv"
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DORBGPU_PYTHON_ENV="$build/pyenv" \
+  ${ORBGPU_CMAKE_ARGS:-} >/dev/null
 cmake --build "$build" -j "$jobs"
