@@ -1,0 +1,27 @@
+# orbgpu-eval: trajectory error (ATE, RPE, KITTI t_rel / r_rel) of estimates against a ground truth.
+if(NOT DEFINED ORBGPU_SOURCE_DIR)
+  get_filename_component(ORBGPU_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+endif()
+if(NOT TARGET orbgpu_eval)
+  add_subdirectory(${ORBGPU_SOURCE_DIR}/src/eval ${CMAKE_CURRENT_BINARY_DIR}/orbgpu_eval)
+endif()
+if(NOT TARGET CLI11::CLI11)
+  find_package(CLI11 CONFIG REQUIRED)
+endif()
+find_package(nlohmann_json CONFIG REQUIRED)
+
+add_executable(orbgpu-eval
+  main.cpp
+  eval_options.cpp
+  evaluation_run.cpp
+  figures.cpp
+  json_report.cpp
+  markdown_report.cpp
+  plot_canvas.cpp
+  result_table.cpp)
+# "common/tool_error.hpp" (header only) comes from tools/.
+target_include_directories(orbgpu-eval PRIVATE ${ORBGPU_SOURCE_DIR}/tools)
+target_link_libraries(orbgpu-eval PRIVATE orbgpu_eval CLI11::CLI11 nlohmann_json::nlohmann_json
+                      opencv_core opencv_imgproc opencv_imgcodecs)
+target_compile_options(orbgpu-eval PRIVATE -Wall -Wextra)
+set_target_properties(orbgpu-eval PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
