@@ -8,7 +8,12 @@ set(ORBGPU_SOURCES
   common/scale_tables.cpp
   cpu_reference/reference_primitives.cpp
   portable/portable_primitives.cpp
-  portable/portable_stages.cpp)
+  portable/portable_stages.cpp
+  stereo/match_stereo.cpp
+  stereo/portable_matcher.cpp
+  stereo/reference_matcher.cpp
+  stereo/stereo_dump.cpp
+  stereo/stereo_inputs.cpp)
 
 if(ORBGPU_WITH_CUDA)
   file(GLOB ORBGPU_CUDA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cuda/*.cu

@@ -9,14 +9,24 @@ if(NOT EXISTS ${ORBGPU_GOLDEN_DIR}/default
   file(ARCHIVE_EXTRACT INPUT ${CMAKE_CURRENT_SOURCE_DIR}/data/golden.tar.xz
        DESTINATION ${ORBGPU_GOLDEN_DIR})
 endif()
+# The golden stereo matches of the real ORB-SLAM3 with their pairs and extractor dumps.
+set(ORBGPU_GOLDEN_STEREO_DIR ${CMAKE_CURRENT_BINARY_DIR}/golden-stereo)
+if(NOT EXISTS ${ORBGPU_GOLDEN_STEREO_DIR}/aloe_752.tsv
+   OR ${CMAKE_CURRENT_SOURCE_DIR}/data/golden-stereo.tar.xz IS_NEWER_THAN ${ORBGPU_GOLDEN_STEREO_DIR}/aloe_752.tsv)
+  file(MAKE_DIRECTORY ${ORBGPU_GOLDEN_STEREO_DIR})
+  file(ARCHIVE_EXTRACT INPUT ${CMAKE_CURRENT_SOURCE_DIR}/data/golden-stereo.tar.xz
+       DESTINATION ${ORBGPU_GOLDEN_STEREO_DIR})
+endif()
 set(ORBGPU_TEST_IMAGE_DIR /usr/share/doc/opencv-doc/examples/data CACHE PATH
     "Folder with the opencv-doc sample images the golden dumps were made from")
 
-add_library(orbgpu_test_support STATIC support/test_images.cpp support/golden.cpp)
+add_library(orbgpu_test_support STATIC support/test_images.cpp support/golden.cpp
+            support/stereo_golden.cpp)
 target_include_directories(orbgpu_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orbgpu_test_support PUBLIC orbgpu orbgpu_io GTest::gtest)
 target_compile_definitions(orbgpu_test_support PUBLIC
   ORBGPU_GOLDEN_DIR="${ORBGPU_GOLDEN_DIR}"
+  ORBGPU_GOLDEN_STEREO_DIR="${ORBGPU_GOLDEN_STEREO_DIR}"
   ORBGPU_TEST_IMAGE_DIR="${ORBGPU_TEST_IMAGE_DIR}"
   ORBGPU_PATTERN_CSV="${CMAKE_CURRENT_SOURCE_DIR}/data/orb_pattern_256.csv")
 
@@ -42,7 +52,7 @@ endif()
 if(ORBGPU_WITH_CUDA AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cuda/CMakeLists.txt)
   add_subdirectory(cuda)
 endif()
-set(ORBGPU_TEST_SUBDIRS tools adapter agree)
+set(ORBGPU_TEST_SUBDIRS tools adapter agree stereo)
 if(ORBGPU_BUILD_SYNTH)
   list(APPEND ORBGPU_TEST_SUBDIRS synth datasets)
 endif()

@@ -20,6 +20,7 @@
 #include "orbgpu/extractor_config.hpp"
 #include "orbgpu/features.hpp"
 #include "orbgpu/scale_tables.hpp"
+#include "orbgpu/stereo.hpp"
 
 namespace orbgpu {
 
@@ -49,6 +50,9 @@ class CudaExtractor {
   Features extract(const DeviceImage& image, LappingArea lapping = {});
   StereoFeatures extract_stereo(const cv::Mat& left, const cv::Mat& right,
                                 LappingArea left_lapping = {}, LappingArea right_lapping = {});
+  // A rectified pair with stereo matching on the device (orbgpu/stereo.hpp), in the same graph.
+  StereoFeatures extract_stereo(const cv::Mat& left, const cv::Mat& right,
+                                const StereoCalibration& calibration);
 
   // Asynchronous use: submit returns once the work is queued on stream(); collect waits for it.
   // One submission may be outstanding at a time (std::logic_error otherwise, and when
@@ -57,6 +61,8 @@ class CudaExtractor {
   void submit(const DeviceImage& image, LappingArea lapping = {});
   void submit_stereo(const cv::Mat& left, const cv::Mat& right, LappingArea left_lapping = {},
                      LappingArea right_lapping = {});
+  void submit_stereo(const cv::Mat& left, const cv::Mat& right,
+                     const StereoCalibration& calibration);
   bool pending() const;
   Features collect();
   StereoFeatures collect_stereo();

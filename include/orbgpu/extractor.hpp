@@ -12,6 +12,7 @@
 #include "orbgpu/extractor_config.hpp"
 #include "orbgpu/features.hpp"
 #include "orbgpu/scale_tables.hpp"
+#include "orbgpu/stereo.hpp"
 
 namespace orbgpu {
 
@@ -47,6 +48,15 @@ class Extractor {
   // Both images of a stereo pair; on the Cuda backend they go through the same launches.
   StereoFeatures extract_stereo(const cv::Mat& left, const cv::Mat& right,
                                 LappingArea left_lapping = {}, LappingArea right_lapping = {});
+
+  // A rectified pinhole pair as ORB-SLAM3's stereo Frame processes it: both images with lapping
+  // {0, 0}, then stereo matching (orbgpu/stereo.hpp) into StereoFeatures::matches. Throws
+  // std::invalid_argument for images of unequal size or a bad calibration.
+  StereoFeatures extract_stereo(const cv::Mat& left, const cv::Mat& right,
+                                const StereoCalibration& calibration);
+
+  // The pyramid of image `image` (0 = left, 1 = right) of the last stereo extraction.
+  std::vector<cv::Mat> stereo_pyramid(int image) const;
 
   // The pyramid of the last extracted image (the left one of a pair), as ORB-SLAM3's
   // mvImagePyramid: level l is the interior view of a buffer padded by 19 pixels per side.

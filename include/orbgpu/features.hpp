@@ -24,8 +24,17 @@ struct Features {
   int mono_count = 0;                   // keypoints outside the lapping area come first
 };
 
+// Stereo matches, one entry per left keypoint (include/orbgpu/stereo.hpp): the sub-pixel column
+// of the match in the right image (level-0 pixels) and the depth bf / disparity; both exactly
+// -1.0f when the keypoint has no match.
+struct StereoMatches {
+  std::vector<float> u_right;
+  std::vector<float> depth;
+};
+
 struct StereoFeatures {
   Features left, right;
+  StereoMatches matches;  // filled by extract_stereo with a StereoCalibration, else empty
 };
 
 }  // namespace orbgpu

@@ -5,3 +5,4 @@
 #include "orbgpu/extractor_config.hpp"
 #include "orbgpu/features.hpp"
 #include "orbgpu/scale_tables.hpp"
+#include "orbgpu/stereo.hpp"

@@ -5,6 +5,7 @@
 #include <opencv2/core.hpp>
 
 #include "orbgpu/features.hpp"
+#include "orbgpu/stereo.hpp"
 
 namespace orbgpu {
 
@@ -20,7 +21,13 @@ class BackendImpl {
     out.left = extract(left, left_lapping);  // last, so pyramid() shows the left image
     return out;
   }
+  // A rectified pair with lapping {0, 0} on both images, then stereo matching. Both images are
+  // validated and of equal size, the calibration is valid.
+  virtual StereoFeatures extract_stereo(const cv::Mat& left, const cv::Mat& right,
+                                        const StereoCalibration& calibration) = 0;
   virtual std::vector<cv::Mat> pyramid() const = 0;
+  // Image 0 (left) or 1 (right) of the last stereo extraction.
+  virtual std::vector<cv::Mat> stereo_pyramid(int image) const = 0;
 };
 
 }  // namespace orbgpu

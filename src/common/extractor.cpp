@@ -36,10 +36,12 @@ Extractor::Extractor(const ExtractorConfig& config, Backend backend)
     : config_(config), scales_(ScaleTables::compute(config)), backend_(backend) {
   switch (backend) {
     case Backend::Reference:
-      impl_ = std::make_unique<HostPipeline>(config, make_reference_primitives());
+      impl_ = std::make_unique<HostPipeline>(config, make_reference_primitives(),
+                                             StereoMatcher::Reference);
       break;
     case Backend::Portable:
-      impl_ = std::make_unique<HostPipeline>(config, make_portable_primitives());
+      impl_ = std::make_unique<HostPipeline>(config, make_portable_primitives(),
+                                             StereoMatcher::Portable);
       break;
     case Backend::Cuda:
       impl_ = make_cuda_backend(config);
@@ -63,7 +65,19 @@ StereoFeatures Extractor::extract_stereo(const cv::Mat& left, const cv::Mat& rig
   return impl_->extract_stereo(left, right, left_lapping, right_lapping);
 }
 
+StereoFeatures Extractor::extract_stereo(const cv::Mat& left, const cv::Mat& right,
+                                         const StereoCalibration& calibration) {
+  check_input_image(left, "left image");
+  check_input_image(right, "right image");
+  check_stereo_pair(left, right);
+  calibration.validate();
+  return impl_->extract_stereo(left, right, calibration);
+}
+
 std::vector<cv::Mat> Extractor::pyramid() const { return impl_->pyramid(); }
+std::vector<cv::Mat> Extractor::stereo_pyramid(int image) const {
+  return impl_->stereo_pyramid(image);
+}
 const ExtractorConfig& Extractor::config() const { return config_; }
 const ScaleTables& Extractor::scales() const { return scales_; }
 Backend Extractor::backend() const { return backend_; }

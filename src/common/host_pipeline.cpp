@@ -1,6 +1,7 @@
 #include "host_pipeline.hpp"
 
 #include <optional>
+#include <stdexcept>
 
 #include "orbgpu/arith/brief.hpp"
 #include "orbgpu/arith/brief_pattern.hpp"
@@ -22,10 +23,37 @@ arith::OffsetRounding to_arith(DescriptorRounding r) {
 }  // namespace
 
 HostPipeline::HostPipeline(const ExtractorConfig& config,
-                           std::unique_ptr<StagePrimitives> primitives)
-    : config_(config), scales_(ScaleTables::compute(config)), prim_(std::move(primitives)) {}
+                           std::unique_ptr<StagePrimitives> primitives, StereoMatcher matcher)
+    : config_(config),
+      scales_(ScaleTables::compute(config)),
+      prim_(std::move(primitives)),
+      matcher_(matcher) {}
 
 std::vector<cv::Mat> HostPipeline::pyramid() const { return levels_; }
+
+std::vector<cv::Mat> HostPipeline::stereo_pyramid(int image) const {
+  if (image == 0) return levels_;
+  if (image == 1) return right_levels_;
+  throw std::out_of_range("orbgpu: a stereo pair has images 0 (left) and 1 (right)");
+}
+
+StereoFeatures HostPipeline::extract_stereo(const cv::Mat& left, const cv::Mat& right,
+                                            LappingArea left_lapping, LappingArea right_lapping) {
+  StereoFeatures out;
+  out.right = extract(right, right_lapping);
+  padded_.swap(right_padded_);
+  levels_.swap(right_levels_);
+  out.left = extract(left, left_lapping);  // last, so pyramid() shows the left image
+  return out;
+}
+
+StereoFeatures HostPipeline::extract_stereo(const cv::Mat& left, const cv::Mat& right,
+                                            const StereoCalibration& calibration) {
+  StereoFeatures out = extract_stereo(left, right, LappingArea{0, 0}, LappingArea{0, 0});
+  out.matches = match_stereo(out.left, out.right, levels_, right_levels_, scales_, calibration,
+                             matcher_);
+  return out;
+}
 
 void HostPipeline::build_pyramid(const cv::Mat& image) {
   const ScopedStageTime timed(times_, &HostStageTimes::pyramid);

@@ -13,10 +13,16 @@ namespace orbgpu {
 
 class HostPipeline final : public BackendImpl {
  public:
-  HostPipeline(const ExtractorConfig& config, std::unique_ptr<StagePrimitives> primitives);
+  HostPipeline(const ExtractorConfig& config, std::unique_ptr<StagePrimitives> primitives,
+               StereoMatcher matcher);
 
   Features extract(const cv::Mat& gray, LappingArea lapping) override;
+  StereoFeatures extract_stereo(const cv::Mat& left, const cv::Mat& right,
+                                LappingArea left_lapping, LappingArea right_lapping) override;
+  StereoFeatures extract_stereo(const cv::Mat& left, const cv::Mat& right,
+                                const StereoCalibration& calibration) override;
   std::vector<cv::Mat> pyramid() const override;
+  std::vector<cv::Mat> stereo_pyramid(int image) const override;
   // Stage times of later extractions are added to *times (null: not timed).
   void time_stages(HostStageTimes* times) { times_ = times; }
 
@@ -31,6 +37,9 @@ class HostPipeline final : public BackendImpl {
   std::unique_ptr<StagePrimitives> prim_;
   std::vector<cv::Mat> padded_;  // (w + 38) x (h + 38) per level
   std::vector<cv::Mat> levels_;  // interior views of padded_
+  // The right image's pyramid of the last stereo pair (swapped with padded_/levels_, no copy).
+  std::vector<cv::Mat> right_padded_, right_levels_;
+  StereoMatcher matcher_;
   HostStageTimes* times_ = nullptr;
 };
 

@@ -13,7 +13,9 @@ std::vector<std::pair<std::string, double>> profile_host_stages(Backend backend,
                                                                 const cv::Mat& image, LappingArea lapping) {
   if (backend == Backend::Cuda) throw std::invalid_argument("profile_host_stages: the Cuda backend runs no host pipeline");
   check_input_image(image, "input image");
-  HostPipeline pipeline(config, backend == Backend::Reference ? make_reference_primitives() : make_portable_primitives());
+  const bool reference = backend == Backend::Reference;
+  HostPipeline pipeline(config, reference ? make_reference_primitives() : make_portable_primitives(),
+                        reference ? StereoMatcher::Reference : StereoMatcher::Portable);
   HostStageTimes t;
   pipeline.time_stages(&t);
   pipeline.extract(image, lapping);

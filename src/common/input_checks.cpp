@@ -24,4 +24,12 @@ void check_input_image(const cv::Mat& image, const char* what) {
                                 std::to_string(kMaxImageSide));
 }
 
+void check_stereo_pair(const cv::Mat& left, const cv::Mat& right) {
+  if (left.size() != right.size())
+    throw std::invalid_argument("orbgpu: the left image is " + std::to_string(left.cols) + "x" +
+                                std::to_string(left.rows) + " but the right image is " +
+                                std::to_string(right.cols) + "x" + std::to_string(right.rows) +
+                                "; stereo matching needs a rectified pair of equal sizes");
+}
+
 }  // namespace orbgpu

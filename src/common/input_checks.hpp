@@ -10,5 +10,7 @@ inline constexpr int kMaxImageSide = 1 << 15;
 
 // Throws std::invalid_argument with a message naming `what` and the problem.
 void check_input_image(const cv::Mat& image, const char* what);
+// Throws std::invalid_argument unless the two images of a rectified pair have equal sizes.
+void check_stereo_pair(const cv::Mat& left, const cv::Mat& right);
 
 }  // namespace orbgpu

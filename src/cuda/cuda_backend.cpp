@@ -15,7 +15,12 @@ class CudaBackend final : public BackendImpl {
                                 LappingArea r) override {
     return ex_.extract_stereo(left, right, l, r);
   }
+  StereoFeatures extract_stereo(const cv::Mat& left, const cv::Mat& right,
+                                const StereoCalibration& calibration) override {
+    return ex_.extract_stereo(left, right, calibration);
+  }
   std::vector<cv::Mat> pyramid() const override { return ex_.pyramid(0); }
+  std::vector<cv::Mat> stereo_pyramid(int image) const override { return ex_.pyramid(image); }
 
  private:
   CudaExtractor ex_;

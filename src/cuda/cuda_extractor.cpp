@@ -12,6 +12,7 @@
 #include "cuda_resources.hpp"
 #include "device_frame.hpp"
 #include "frame_plan.hpp"
+#include "orbgpu/arith/stereo.hpp"
 #include "stage_profile.hpp"
 
 namespace orbgpu {
@@ -39,14 +40,16 @@ class CudaExtractor::Impl {
     if (stream_) cudaStreamSynchronize(stream_->get());
   }
 
+  // `calibration` (stereo only, may be null) asks for stereo matching of the pair.
   void submit_host(const std::vector<cv::Mat>& images, const std::vector<LappingArea>& laps,
-                   bool stereo) {
+                   bool stereo, const StereoCalibration* calibration = nullptr) {
     begin_submission();
     std::vector<cv::Size> sizes;
     for (const cv::Mat& m : images) sizes.push_back(m.size());
     ensure_plan(sizes);
     std::uint8_t* staging = staging_.get();
-    write_params(staging, laps);
+    write_params(staging, laps, calibration);
+    matching_ = calibration != nullptr;
     for (int i = 0; i < plan_.images; ++i) {
       const cuda::DeviceLevel& d = plan_.level(i, 0);
       const cv::Mat& m = images[i];
@@ -75,7 +78,8 @@ class CudaExtractor::Impl {
       throw std::invalid_argument("orbgpu: DeviceImage pitch is smaller than its width");
     begin_submission();
     ensure_plan({cv::Size(image.width, image.height)});
-    write_params(staging_.get(), {lap});
+    write_params(staging_.get(), {lap}, nullptr);
+    matching_ = false;
     const cuda::DeviceLevel& d = plan_.level(0, 0);
     ORBGPU_CUDA_CHECK(cudaMemcpyAsync(image_arena_.get(), staging_.get(), cuda::kParamsBytes,
                                       cudaMemcpyHostToDevice, stream()));
@@ -96,6 +100,19 @@ class CudaExtractor::Impl {
     std::vector<Features> out;
     for (int i = 0; i < plan_.images; ++i) out.push_back(parse(i));
     return out;
+  }
+
+  // The stereo matches of the last collected pair (empty unless it was submitted with a
+  // calibration, and when the left image has no keypoints).
+  StereoMatches matches() const {
+    StereoMatches m;
+    if (!matching_) return m;
+    const std::uint8_t* base = output_host_.get();
+    const int n = reinterpret_cast<const cuda::OutHeader*>(base + plan_.out_header[0])->count;
+    const auto* values = reinterpret_cast<const float*>(base + plan_.out_stereo);
+    m.u_right.assign(values, values + n);
+    m.depth.assign(values + plan_.stereo_capacity, values + plan_.stereo_capacity + n);
+    return m;
   }
 
   bool pending() const { return pending_ != Pending::None; }
@@ -166,11 +183,17 @@ class CudaExtractor::Impl {
     ORBGPU_CUDA_CHECK(cudaSetDevice(device_));
   }
 
-  void write_params(std::uint8_t* staging, const std::vector<LappingArea>& laps) const {
+  void write_params(std::uint8_t* staging, const std::vector<LappingArea>& laps,
+                    const StereoCalibration* calibration) const {
     cuda::FrameParams p{};
     for (size_t i = 0; i < laps.size(); ++i) {
       p.lap_begin[i] = laps[i].begin;
       p.lap_end[i] = laps[i].end;
+    }
+    if (calibration) {
+      p.stereo_match = 1;
+      p.stereo_bf = calibration->bf;
+      p.stereo_max_d = arith::stereo_max_disparity(calibration->fx, calibration->bf);
     }
     std::memcpy(staging, &p, sizeof p);
   }
@@ -217,6 +240,11 @@ class CudaExtractor::Impl {
     grow(level_counts_, static_cast<long long>(plan_.levels.size()));
     grow(output_slots_, plan_.keypoint_count);
     grow(output_, plan_.output_bytes);
+    grow(stereo_sads_, plan_.stereo_capacity);
+    grow(stereo_scales_, static_cast<long long>(plan_.stereo_scales.size()));
+    // The download copies whole output slots, also those no kernel writes in a frame; defined
+    // bytes there keep compute-sanitizer's initcheck clean at no per-frame cost.
+    ORBGPU_CUDA_CHECK(cudaMemset(output_.get(), 0, output_.size()));
     staging_.resize(static_cast<size_t>(plan_.input_bytes));
     output_host_.resize(static_cast<size_t>(plan_.output_bytes));
   }
@@ -232,6 +260,7 @@ class CudaExtractor::Impl {
     upload(cells_, plan_.cells);
     upload(xtaps_, plan_.xtaps);
     upload(ytaps_, plan_.ytaps);
+    upload(stereo_scales_, plan_.stereo_scales);
   }
 
   cuda::DeviceFrame device_frame() const {
@@ -265,6 +294,10 @@ class CudaExtractor::Impl {
     f.level_counts = level_counts_.get();
     f.output_slots = output_slots_.get();
     f.output = output_.get();
+    f.out_stereo = plan_.out_stereo;
+    f.stereo_capacity = plan_.stereo_capacity;
+    f.stereo_sads = stereo_sads_.get();
+    f.stereo_scales = stereo_scales_.get();
     for (int i = 0; i < plan_.images; ++i) {
       f.out_header[i] = plan_.out_header[i];
       f.out_keypoints[i] = plan_.out_keypoints[i];
@@ -294,6 +327,8 @@ class CudaExtractor::Impl {
     mark("assembly");
     cuda::launch_describe(f, plan_, s);
     mark("orientation+descriptors");
+    cuda::launch_stereo_matching(f, plan_, s);
+    mark("stereo matching");
     ORBGPU_CUDA_CHECK(cudaMemcpyAsync(output_host_.get(), output_.get(), plan_.output_bytes,
                                       cudaMemcpyDeviceToHost, s));
     mark("download");
@@ -349,6 +384,8 @@ class CudaExtractor::Impl {
   Features parse(int image) const {
     const std::uint8_t* base = output_host_.get();
     const auto* h = reinterpret_cast<const cuda::OutHeader*>(base + plan_.out_header[image]);
+    if (h->pad[0] == cuda::kStereoBadInput)
+      throw std::invalid_argument("orbgpu: stereo matching: a SAD window leaves its pyramid level");
     if (h->pad[0] != cuda::kNoError)
       throw std::runtime_error("orbgpu: internal error: a device buffer capacity was exceeded (code " +
                                std::to_string(h->pad[0]) + ")");
@@ -373,6 +410,7 @@ class CudaExtractor::Impl {
   cuda::FramePlan plan_;
   bool have_plan_ = false;
   Pending pending_ = Pending::None;
+  bool matching_ = false;
   cv::Mat last_input_[cuda::kMaxImages];
 
   DeviceBuffer<cuda::DeviceLevel> levels_;
@@ -392,6 +430,8 @@ class CudaExtractor::Impl {
   // ORBGPU_OCTREE=sequential selects the one-thread quadtree kernel (for diagnosis).
   bool parallel_octree_ = !(std::getenv("ORBGPU_OCTREE") && std::string(std::getenv("ORBGPU_OCTREE")) == "sequential");
   DeviceBuffer<std::uint8_t> output_;
+  DeviceBuffer<int> stereo_sads_;
+  DeviceBuffer<float> stereo_scales_;
   cuda::PinnedBuffer<std::uint8_t> staging_, output_host_;
   cuda::GraphExec graph_;
 };
@@ -415,6 +455,11 @@ StereoFeatures CudaExtractor::extract_stereo(const cv::Mat& left, const cv::Mat&
   submit_stereo(left, right, left_lapping, right_lapping);
   return collect_stereo();
 }
+StereoFeatures CudaExtractor::extract_stereo(const cv::Mat& left, const cv::Mat& right,
+                                             const StereoCalibration& calibration) {
+  submit_stereo(left, right, calibration);
+  return collect_stereo();
+}
 void CudaExtractor::submit(const cv::Mat& gray, LappingArea lapping) {
   check_input_image(gray, "input image");
   impl_->submit_host({gray}, {lapping}, false);
@@ -428,11 +473,19 @@ void CudaExtractor::submit_stereo(const cv::Mat& left, const cv::Mat& right,
   check_input_image(right, "right image");
   impl_->submit_host({left, right}, {left_lapping, right_lapping}, true);
 }
+void CudaExtractor::submit_stereo(const cv::Mat& left, const cv::Mat& right,
+                                  const StereoCalibration& calibration) {
+  check_input_image(left, "left image");
+  check_input_image(right, "right image");
+  check_stereo_pair(left, right);
+  calibration.validate();
+  impl_->submit_host({left, right}, {LappingArea{0, 0}, LappingArea{0, 0}}, true, &calibration);
+}
 bool CudaExtractor::pending() const { return impl_->pending(); }
 Features CudaExtractor::collect() { return std::move(impl_->collect(false)[0]); }
 StereoFeatures CudaExtractor::collect_stereo() {
   std::vector<Features> f = impl_->collect(true);
-  return StereoFeatures{std::move(f[0]), std::move(f[1])};
+  return StereoFeatures{std::move(f[0]), std::move(f[1]), impl_->matches()};
 }
 std::vector<cv::Mat> CudaExtractor::pyramid(int image) const { return impl_->pyramid(image); }
 PipelineSnapshot snapshot_pipeline(const CudaExtractor& ex) { return ex.impl_->snapshot(); }

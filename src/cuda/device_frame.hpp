@@ -36,12 +36,22 @@ struct DeviceFrame {
   int* output_slots;
   std::uint8_t* output;
   long long out_header[kMaxImages], out_keypoints[kMaxImages], out_descriptors[kMaxImages];
+  long long out_stereo;            // u_right[stereo_capacity], then depth[stereo_capacity]
+  int stereo_capacity;
+  int* stereo_sads;                // per left keypoint: its recorded SAD, -1 if none
+  const float* stereo_scales;      // s[0 .. nlevels), then 1 / s[0 .. nlevels)
   int ini_threshold, min_threshold;
   arith::OffsetRounding rounding;
 };
 
 // Error codes a kernel can raise in OutHeader::pad[0] (all would be orbgpu bugs).
-enum KernelError : int { kNoError = 0, kKeypointCapacity = 1, kCellCapacity = 2, kListCapacity = 3 };
+enum KernelError : int {
+  kNoError = 0,
+  kKeypointCapacity = 1,
+  kCellCapacity = 2,
+  kListCapacity = 3,
+  kStereoBadInput = 4,  // a stereo SAD window would leave its level (not extractor output)
+};
 
 // Launchers, in pipeline order; all queue work on `stream` only.
 void launch_resize_level(const DeviceFrame& f, const FramePlan& plan, int level, cudaStream_t stream);
@@ -53,6 +63,8 @@ void launch_octree(const DeviceFrame& f, const FramePlan& plan, bool parallel, c
 void launch_blur(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);
 void launch_output_slots(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);
 void launch_describe(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);
+// Stereo matching of image 0 against image 1 (a stereo plan whose params ask for it).
+void launch_stereo_matching(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);
 // Copies the BRIEF pattern to the current device (once per device).
 void upload_brief_pattern();
 

@@ -137,6 +137,14 @@ FramePlan make_frame_plan(const ScaleTables& scales,
     p.out_descriptors.push_back(out);
     out = align(out + static_cast<long long>(cap) * 32, 16);
   }
+  if (p.images == 2) {
+    for (int l = 0; l < p.nlevels; ++l) p.stereo_capacity += p.level(0, l).keypoint_capacity;
+    p.out_stereo = out;
+    out = align(out + 2LL * p.stereo_capacity * static_cast<long long>(sizeof(float)), 16);
+  }
+  p.stereo_scales = scales.scale_factors;
+  p.stereo_scales.insert(p.stereo_scales.end(), scales.inv_scale_factors.begin(),
+                         scales.inv_scale_factors.end());
   p.output_bytes = std::max<long long>(out, 16);
   return p;
 }

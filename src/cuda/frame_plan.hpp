@@ -52,6 +52,9 @@ struct DeviceCell {
 struct FrameParams {
   int lap_begin[kMaxImages];
   int lap_end[kMaxImages];
+  int stereo_match;    // 1: match image 0 against image 1
+  float stereo_bf;     // bf of the pair
+  float stereo_max_d;  // fl(bf / fl(bf / fx))
 };
 
 // A finished keypoint as the host receives it.
@@ -85,6 +88,9 @@ struct FramePlan {
 
   // Output (the per-frame download): per image a header, keypoints and descriptors.
   std::vector<long long> out_header, out_keypoints, out_descriptors;  // byte offsets
+  long long out_stereo = 0;            // stereo plans: u_right then depth, stereo_capacity each
+  int stereo_capacity = 0;             // left keypoint capacity (0 for one image)
+  std::vector<float> stereo_scales;    // s[l], then 1 / s[l]
   long long output_bytes = 0;
 
   const DeviceLevel& level(int image, int l) const { return levels[image * nlevels + l]; }
@@ -92,6 +98,7 @@ struct FramePlan {
 
 // Byte offset of level 0 of image i inside the input upload.
 inline constexpr long long kParamsBytes = 256;
+static_assert(sizeof(FrameParams) <= kParamsBytes, "FrameParams must fit the params block");
 
 FramePlan make_frame_plan(const ScaleTables& scales,
                           const std::vector<cv::Size>& image_sizes);

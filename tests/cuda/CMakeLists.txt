@@ -7,6 +7,7 @@ add_executable(orbgpu_cuda_tests
   test_cuda_api.cpp
   test_cuda_random.cpp
   test_cuda_stages.cpp
+  test_cuda_stereo.cpp
   arith_on_device.cu
   test_arith_on_device.cpp)
 target_link_libraries(orbgpu_cuda_tests PRIVATE orbgpu_test_support GTest::gtest_main CUDA::cudart_static)

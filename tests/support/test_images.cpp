@@ -25,8 +25,10 @@ std::string image_dir() {
   return ORBGPU_TEST_IMAGE_DIR;
 }
 
-cv::Mat load_image(const std::string& name) {
-  const std::string base = image_dir() + "/" + name;
+cv::Mat load_image(const std::string& name) { return load_image_from(image_dir(), name); }
+
+cv::Mat load_image_from(const std::string& dir, const std::string& name) {
+  const std::string base = dir + "/" + name;
   if (exists(base + ".pgm")) return io::read_pgm(base + ".pgm");
   if (g_decoder) {
     for (const char* ext : {".jpg", ".png"})

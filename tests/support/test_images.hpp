@@ -13,6 +13,8 @@ std::string image_dir();
 // <dir>/<name>.jpg or .png with cv::imread(IMREAD_GRAYSCALE) if this binary can decode them.
 // Returns an empty Mat when none is found.
 cv::Mat load_image(const std::string& name);
+// The same lookup in another folder.
+cv::Mat load_image_from(const std::string& dir, const std::string& name);
 
 // Registered by binaries that link opencv_imgcodecs (see test_images_imgcodecs.cpp).
 using ImageDecoder = cv::Mat (*)(const std::string& path);
