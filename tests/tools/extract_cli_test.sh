@@ -169,7 +169,7 @@ case "$CASE" in
     grep -q 'junk.png' err.txt || fail "the error does not name the file: $(cat err.txt)"
     ;;
   extraction_failure)  # an image below ORB's 67x67 minimum
-    { echo P2; echo 10 10; echo 255; for _ in $(seq 100); do echo 128; done; } >tiny.pgm
+    { printf 'P5\n10 10\n255\n'; head -c 100 /dev/zero | tr '\0' '\200'; } >tiny.pgm
     expect_error 1 tiny.pgm --dump tiny.tsv
     ;;
   *)

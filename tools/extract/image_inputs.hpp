@@ -6,7 +6,8 @@
 
 namespace orbgpu::tools {
 
-// cv::imread(path, IMREAD_GRAYSCALE); throws ToolError (usage) when it cannot be decoded.
+// orbgpu::io::load_gray_image (binary PGM always, other formats in builds with
+// ORBGPU_IMAGE_CODECS=ON); throws ToolError (usage) naming the file when it cannot be decoded.
 cv::Mat read_gray_image(const std::filesystem::path& path);
 
 }  // namespace orbgpu::tools
