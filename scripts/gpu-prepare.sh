@@ -7,7 +7,7 @@
 #   usage: bash scripts/gpu-prepare.sh   then carry .device, .devdata/images.tar.xz, .devdata/euroc.tar.xz
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bundle=${ORBGPU_DEVICE_BUNDLE:-../shared/tools/device-bundle}
+bundle=${ORBGPU_DEVICE_BUNDLE:-scripts/device-bundle}
 jobs=$(nproc)
 
 cmake -S . -B build-dev -DCMAKE_CUDA_ARCHITECTURES=90 -DBUILD_SHARED_LIBS=ON -DORBGPU_BUILD_SYNTH=OFF \
