@@ -1,4 +1,4 @@
-// Scale tables and budgets against the values the spec lists (3.1, 3.2.1).
+// Scale tables and budgets against the values docs/algorithm.md lists (3.1, 3.2.1).
 #include <cstring>
 
 #include <gtest/gtest.h>

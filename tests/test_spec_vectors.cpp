@@ -1,4 +1,4 @@
-// The synthetic test vectors of spec section 7 (hashes produced by the ORB-SLAM3 build).
+// The synthetic test vectors of docs/algorithm.md 7 (hashes produced by the ORB-SLAM3 build).
 #include <cstring>
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 #pragma once
-// The scale pyramid's parameters exactly as ORB-SLAM3 computes them (spec 3.1, 3.2.1).
+// The scale pyramid's parameters exactly as ORB-SLAM3 computes them (algorithm 3.1, 3.2.1).
 #include <vector>
 
 #include <opencv2/core.hpp>

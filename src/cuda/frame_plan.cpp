@@ -120,7 +120,7 @@ FramePlan make_frame_plan(const ScaleTables& scales,
     d.expansion_capacity =
         capacity > 0 ? std::max(arith::octree_expansion_capacity(capacity), d.pass_capacity) : 0;
     p.expansion_count += d.expansion_capacity;
-    // The quadtree keeps at most max(N + 2, 4 * initial nodes) leaves (spec 3.5).
+    // The quadtree keeps at most max(N + 2, 4 * initial nodes) leaves (algorithm 3.5).
     d.keypoints = p.keypoint_count;
     d.keypoint_capacity = std::min(capacity, std::max(d.target + 2, 4 * n_ini));
     p.keypoint_count += d.keypoint_capacity;

@@ -1,4 +1,4 @@
-// arith::fast_atan2_deg against cv::fastAtan2, compared as binary32 bit patterns (spec 3.7).
+// arith::fast_atan2_deg against cv::fastAtan2, compared as binary32 bit patterns (algorithm 3.7).
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>

@@ -1,5 +1,5 @@
 // arith::rotate_offset and arith::brief_descriptor against ORB-SLAM3's computeOrbDescriptor
-// written out here, for both builds of the reference (spec 3.9).
+// written out here, for both builds of the reference (algorithm 3.9).
 #include <gtest/gtest.h>
 
 #include <cmath>

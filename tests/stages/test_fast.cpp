@@ -1,5 +1,5 @@
 // portable::fast_window against cv::FAST(window, kps, t, true): the same keypoints, scores and
-// order (spec 3.4); and arith::fast_score against a brute-force segment test.
+// order (algorithm 3.4); and arith::fast_score against a brute-force segment test.
 #include <gtest/gtest.h>
 
 #include <tuple>

@@ -1,5 +1,5 @@
 // portable::gaussian_blur against cv::GaussianBlur(7x7, sigma 2, BORDER_REFLECT_101), and
-// arith::gauss_pixel against the whole-image result (spec 3.8).
+// arith::gauss_pixel against the whole-image result (algorithm 3.8).
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>

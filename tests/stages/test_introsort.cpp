@@ -1,5 +1,5 @@
 // arith::libstdcxx_sort against std::sort of this machine's libstdc++ (GCC 12), including the
-// order it leaves among equal keys, and the heapsort fallback of its introsort (spec 3.5).
+// order it leaves among equal keys, and the heapsort fallback of its introsort (algorithm 3.5).
 #include <gtest/gtest.h>
 
 #include <algorithm>

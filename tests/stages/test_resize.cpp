@@ -1,4 +1,4 @@
-// portable::downscale against cv::resize(INTER_LINEAR), bit for bit (spec 3.2.2).
+// portable::downscale against cv::resize(INTER_LINEAR), bit for bit (algorithm 3.2.2).
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
@@ -25,7 +25,7 @@ std::string describe(cv::Size from, cv::Size to) {
          std::to_string(to.width) + "x" + std::to_string(to.height);
 }
 
-// Level l is made from level l-1 with the level sizes of ORB-SLAM3 (spec 3.2.1).
+// Level l is made from level l-1 with the level sizes of ORB-SLAM3 (algorithm 3.2.1).
 int check_pyramid_chain(const cv::Mat& input, float scale_factor, int nlevels) {
   ExtractorConfig config;
   config.scale_factor = scale_factor;

@@ -1,5 +1,5 @@
 // arith::glibc_sincosf against glibc's own sinf/cosf (std::sin/std::cos of a float), bitwise
-// (spec appendix A), on the radians the pipeline produces: fl(angle * FPI), angle in [0, 360).
+// (algorithm appendix A), on the radians the pipeline produces: fl(angle * FPI), angle in [0, 360).
 //
 // Beyond 2*pi the port matches glibc's SSE2 build only: on FMA CPUs glibc's ifunc selects
 // __sincosf_fma, whose range reduction x - n*pi/2 is contracted into one fma, and near

@@ -1,6 +1,6 @@
 #pragma once
 // Steered BRIEF: 256 intensity comparisons on the blurred level image, the test pattern
-// rotated by the keypoint angle (spec 3.9).
+// rotated by the keypoint angle (algorithm 3.9).
 #include <cstdint>
 
 #include "orbgpu/arith/hd.hpp"

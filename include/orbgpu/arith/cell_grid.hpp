@@ -1,5 +1,5 @@
 #pragma once
-// The per-level grid of FAST cells (spec 3.3): ~35-pixel cells over the detection area
+// The per-level grid of FAST cells (algorithm 3.3): ~35-pixel cells over the detection area
 // [16, w-16) x [16, h-16), each scanned through a window 6 pixels larger than the cell.
 #include "orbgpu/arith/fast.hpp"
 #include "orbgpu/arith/hd.hpp"
@@ -16,7 +16,7 @@ struct CellGrid {
   int cols, rows;                  // number of cells
   int cell_w, cell_h;              // cell pitch
   // ORB-SLAM3 divides by zero when a level is narrower or lower than one cell (its
-  // precondition, spec 3.3); orbgpu defines such a level to contribute no keypoints.
+  // precondition, algorithm 3.3); orbgpu defines such a level to contribute no keypoints.
   ORBGPU_HD bool usable() const { return cols >= 1 && rows >= 1; }
 };
 

@@ -1,5 +1,5 @@
 #pragma once
-// FAST-9/16 segment test and score (cv::FAST, TYPE_9_16), spec 3.4, in a per-pixel form.
+// FAST-9/16 segment test and score (cv::FAST, TYPE_9_16), algorithm 3.4, in a per-pixel form.
 //
 // fast_score() returns the largest threshold at which the pixel is still a corner, minus
 // nothing more: a pixel is a corner at threshold t (0 <= t <= 255) exactly when

@@ -1,6 +1,6 @@
 #pragma once
 // OpenCV's bit-exact 8-bit GaussianBlur for a 7x7 kernel with sigma 2 and BORDER_REFLECT_101
-// (spec 3.8): separable Q8 kernel, exact integer sums, one final rounding.
+// (algorithm 3.8): separable Q8 kernel, exact integer sums, one final rounding.
 #include <cstdint>
 
 #include "orbgpu/arith/border.hpp"

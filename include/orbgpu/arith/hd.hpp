@@ -3,7 +3,7 @@
 //
 // Every function here rounds each operation separately (IEEE round-to-nearest-even). On the
 // device the explicit _rn intrinsics stop nvcc from contracting a*b+c into an FMA; on the host
-// the project compiles with -ffp-contract=off for the same reason (spec 5.1).
+// the project compiles with -ffp-contract=off for the same reason (algorithm 5.1).
 #include <cmath>
 #include <cstdint>
 

@@ -1,5 +1,5 @@
 #pragma once
-// A replica of libstdc++'s std::sort (introsort + final insertion sort, GCC 12), spec 3.5.
+// A replica of libstdc++'s std::sort (introsort + final insertion sort, GCC 12), algorithm 3.5.
 //
 // ORB-SLAM3 sorts quadtree nodes with std::sort on keys that tie often; the unstable order it
 // leaves among equal keys decides which nodes are split, so any other sort changes the output.

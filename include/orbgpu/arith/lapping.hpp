@@ -1,5 +1,5 @@
 #pragma once
-// Output order (spec 4): keypoints outside the lapping area first in level/node order, those
+// Output order (algorithm 4): keypoints outside the lapping area first in level/node order, those
 // inside it (lap0 <= x <= lap1, level-0 pixels) after them in reverse encounter order.
 #include "orbgpu/arith/hd.hpp"
 

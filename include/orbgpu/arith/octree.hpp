@@ -1,5 +1,5 @@
 #pragma once
-// ORB-SLAM3's quadtree keypoint distribution (DistributeOctTree), spec 3.5, over caller-owned
+// ORB-SLAM3's quadtree keypoint distribution (DistributeOctTree), algorithm 3.5, over caller-owned
 // fixed-size buffers so the same code runs on the host and inside a GPU kernel.
 //
 // The node list is a doubly linked list over a node pool with a free list; each node owns a

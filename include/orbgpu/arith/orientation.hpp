@@ -1,6 +1,6 @@
 #pragma once
 // Keypoint orientation by intensity centroid over a radius-15 disc (ORB-SLAM3's IC_Angle),
-// with OpenCV's fastAtan2 evaluated exactly as its SSE2 build does (spec 3.7).
+// with OpenCV's fastAtan2 evaluated exactly as its SSE2 build does (algorithm 3.7).
 #include <cstdint>
 
 #include "orbgpu/arith/hd.hpp"
@@ -9,7 +9,7 @@ namespace orbgpu::arith {
 
 inline constexpr int kHalfPatch = 15;
 
-// Half-width of the circular patch per row offset v = 0..15 (spec 3.1; the same for every
+// Half-width of the circular patch per row offset v = 0..15 (algorithm 3.1; the same for every
 // configuration).
 ORBGPU_HD inline int patch_umax(int v) {
   constexpr int umax[16] = {15, 15, 15, 15, 14, 14, 14, 13, 13, 12, 11, 10, 9, 8, 6, 3};

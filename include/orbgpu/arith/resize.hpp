@@ -1,7 +1,8 @@
 #pragma once
 // Bilinear 8-bit downscale with OpenCV 4.6's fixed-point arithmetic (cv::resize, INTER_LINEAR),
-// spec 3.2.2. Coefficients use 11 fractional bits; the vertical pass pre-shifts the row sums by
-// 4 and uses a 16-bit multiply-high, which is NOT the same as a single rounding of the 2-D sum.
+// algorithm 3.2.2. Coefficients use 11 fractional bits; the vertical pass pre-shifts the row
+// sums by 4 and uses a 16-bit multiply-high, which is NOT the same as a single rounding of the
+// 2-D sum.
 #include <cstdint>
 
 #include "orbgpu/arith/hd.hpp"

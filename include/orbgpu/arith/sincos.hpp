@@ -1,5 +1,5 @@
 #pragma once
-// glibc 2.36's binary32 sincosf for 0 <= y < 2*pi (spec appendix A: the radians of a keypoint
+// glibc 2.36's binary32 sincosf for 0 <= y < 2*pi (algorithm appendix A: the radians of a keypoint
 // angle in [0, 360)), in binary64 arithmetic with every operation separately rounded, so host and
 // device reproduce glibc's values exactly. Beyond 2*pi glibc's FMA build fuses the range
 // reduction and the two can differ in the last place; the extractor never goes there.
