@@ -109,6 +109,27 @@ def evo_figures(ref, est, align, align_first, delta, unit):
             "pairs": len(rpe_t.error)}
 
 
+def devkit_relative_error(gt, est, lengths, step=10):
+    """t_rel (%) and r_rel (deg/100 m) by the KITTI devkit's rules, restated in NumPy (evo has none):
+    segments start every `step` frames and end at the first frame whose ground-truth path length
+    exceeds the start's by the window length; errors are divided by the window length."""
+    distance = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(gt[:, :3, 3], axis=0), axis=1))])
+    t_errors, r_errors = [], []
+    for first in range(0, len(gt), step):
+        for length in lengths:
+            beyond = np.nonzero(distance > distance[first] + length)[0]
+            if beyond.size == 0:
+                continue
+            last = beyond[0]
+            gt_motion = np.linalg.inv(gt[first]) @ gt[last]
+            est_motion = np.linalg.inv(est[first]) @ est[last]
+            error = np.linalg.inv(est_motion) @ gt_motion
+            angle = np.arccos(np.clip((np.trace(error[:3, :3]) - 1) / 2, -1, 1))
+            t_errors.append(np.linalg.norm(error[:3, 3]) / length)
+            r_errors.append(angle / length)
+    return 100 * np.mean(t_errors), 100 * np.degrees(np.mean(r_errors))
+
+
 def orbgpu_figures(tool, gt, est, align, align_first, delta, unit, json_path):
     command = [tool, str(gt), str(est), "--align", align, "--align-first", str(align_first),
                "--rpe-delta", repr(delta), "--rpe-unit", unit, "--json", str(json_path)]
@@ -117,7 +138,7 @@ def orbgpu_figures(tool, gt, est, align, align_first, delta, unit, json_path):
         raise RuntimeError(f"{' '.join(command)} failed ({result.returncode}):\n{result.stdout}{result.stderr}")
     e = json.loads(Path(json_path).read_text())["estimates"][0]
     return {"matched": e["matched"], "scale": e["scale"], "ate": e["ate"], "trans": e["rpe"]["trans"],
-            "rot_deg": e["rpe"]["rot_deg"], "pairs": e["rpe"]["trans"]["count"]}
+            "rot_deg": e["rpe"]["rot_deg"], "pairs": e["rpe"]["trans"]["count"], "kitti": e["kitti"]}
 
 
 def compare(name, ours, theirs):
@@ -184,6 +205,22 @@ def main():
         ours = orbgpu_figures(tool, work / gt, work / est, align, first, delta, unit, work / f"case{i}.json")
         theirs = evo_figures(readers[gt_reader](work / gt), readers[est_reader](work / est), align, first, delta, unit)
         failures += compare(name, ours, theirs)
+    # KITTI relative error with windows scaled to this 70 m path (--kitti-windows 5:40), no alignment
+    # (as the devkit). arccos loses digits for tiny angles, so r_rel is held to 1e-6 absolute.
+    command = [tool, str(work / "kitti_gt.txt"), str(work / "kitti_est.txt"), "--align", "none",
+               "--kitti-windows", "5:40", "--json", str(work / "kitti.json")]
+    subprocess.run(command, check=True, capture_output=True)
+    kitti = json.loads((work / "kitti.json").read_text())["estimates"][0]["kitti"]
+    load = lambda name: np.array([np.vstack([np.reshape(row, (3, 4)), [0, 0, 0, 1]])
+                                  for row in np.loadtxt(work / name)])
+    t_rel, r_rel = devkit_relative_error(load("kitti_gt.txt"), load("kitti_est.txt"), range(5, 45, 5))
+    print(f"kitti devkit rules: t_rel {kitti['t_rel']:.6f} % (NumPy {t_rel:.6f}), "
+          f"r_rel {kitti['r_rel']:.6f} deg/100m (NumPy {r_rel:.6f})")
+    if abs(kitti["t_rel"] - t_rel) > RELATIVE_TOLERANCE * abs(t_rel):
+        failures.append(f"kitti t_rel {kitti['t_rel']!r} != {t_rel!r}")
+    if abs(kitti["r_rel"] - r_rel) > 1e-6:
+        failures.append(f"kitti r_rel {kitti['r_rel']!r} != {r_rel!r}")
+
     for failure in failures:
         print("MISMATCH", failure)
     print("all figures agree with evo" if not failures else f"{len(failures)} figures differ from evo")

@@ -69,6 +69,7 @@ std::optional<EvalOptions> parse_eval_options(int argc, char** argv) {
   std::string windows = "100:800";
   std::string json_path, out_dir;
   double rpe_delta = 1;
+  long long align_first = 0;  // signed, so that a negative count is an error and not a huge one
 
   CLI::App app{kDescription, "orbgpu-eval"};
   app.footer(kFooter);
@@ -76,7 +77,7 @@ std::optional<EvalOptions> parse_eval_options(int argc, char** argv) {
   app.add_option("ESTIMATE", estimates, "Estimated trajectories (one table row each)")->required();
   app.add_option("--align", alignment, "Alignment of each estimate to the ground truth: none, se3 or sim3")
       ->capture_default_str();
-  app.add_option("--align-first", options.settings.align_first,
+  app.add_option("--align-first", align_first,
                  "Align on the first N matched poses only (0: all)")
       ->capture_default_str();
   app.add_option("--max-diff", options.settings.max_diff,
@@ -115,13 +116,15 @@ std::optional<EvalOptions> parse_eval_options(int argc, char** argv) {
   if (options.settings.rpe.unit == eval::DeltaUnit::frames && rpe_delta != std::floor(rpe_delta))
     usage_error("--rpe-delta in frames must be a whole number");
   options.settings.rpe.delta = rpe_delta;
+  if (align_first < 0) usage_error("--align-first must be >= 0 (0: all poses)");
+  options.settings.align_first = static_cast<std::size_t>(align_first);
   options.settings.kitti = parse_windows(windows);
   options.json_path = json_path;
   options.out_dir = out_dir;
   return options;
 }
 
-std::string settings_text(const EvalOptions& options) {
+std::string settings_text(const EvalOptions& options, bool timed) {
   const eval::EvaluationSettings& s = options.settings;
   std::ostringstream out;
   out << "alignment " << eval::to_string(s.alignment);
@@ -129,7 +132,9 @@ std::string settings_text(const EvalOptions& options) {
     out << (s.align_first > 0 ? " on the first " + std::to_string(s.align_first) + " matched poses"
                               : std::string(" on all matched poses"));
   }
-  out << ", association within " << s.max_diff << " s, RPE delta " << s.rpe.delta << ' '
+  if (timed) out << ", association by nearest timestamp within " << s.max_diff << " s";
+  else out << ", association by frame index";
+  out << ", RPE delta " << s.rpe.delta << ' '
       << eval::to_string(s.rpe.unit) << ", KITTI windows " << s.kitti.lengths.front() << ".."
       << s.kitti.lengths.back() << " m every " << s.kitti.step << " frames";
   if (options.body_frame) out << ", estimates in the body frame (cam0 T_BS)";

@@ -22,7 +22,8 @@ struct EvalOptions {
 /// (status 2) for invalid usage.
 std::optional<EvalOptions> parse_eval_options(int argc, char** argv);
 
-/// One line of the settings, e.g. "alignment se3 on all matched poses, ...".
-std::string settings_text(const EvalOptions& options);
+/// One line of the settings, e.g. "alignment se3 on all matched poses, ...". `timed`: the
+/// trajectories are associated by time (else by frame index).
+std::string settings_text(const EvalOptions& options, bool timed);
 
 }  // namespace orbgpu::eval_tool

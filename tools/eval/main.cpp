@@ -1,4 +1,5 @@
 // orbgpu-eval: ATE, RPE and KITTI relative error of trajectories against a ground truth (see --help).
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -28,7 +29,17 @@ int run(int argc, char** argv) {
     std::cout << "estimate " << i + 1 << ": " << result.estimates[i].file.path.string() << " ("
               << result.estimates[i].file.description() << ")\n";
   }
-  std::cout << settings_text(options) << "\n\n" << text_table(result) << std::flush;
+  std::cout << settings_text(options, result.ground_truth.file.trajectory.timed()) << "\n\n" << text_table(result);
+  const bool kitti_missing = std::any_of(result.estimates.begin(), result.estimates.end(),
+                                         [](const EstimateRun& e) { return !e.evaluation.kitti.t_rel; });
+  if (kitti_missing) {
+    std::cout << "t_rel / r_rel n/a: the trajectory is shorter than the shortest KITTI window ("
+              << options.settings.kitti.lengths.front() << " m); --kitti-windows 5:40 scales the windows\n";
+  }
+  const bool rpe_missing = std::any_of(result.estimates.begin(), result.estimates.end(),
+                                       [](const EstimateRun& e) { return !e.evaluation.rpe_translation; });
+  if (rpe_missing) std::cout << "RPE n/a: no two matched poses are --rpe-delta apart\n";
+  std::cout << std::flush;
   if (!options.json_path.empty()) write_json_report(options.json_path, result, options);
   if (!options.out_dir.empty()) write_report_dir(options.out_dir, result, options);
   return 0;

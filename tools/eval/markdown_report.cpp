@@ -23,7 +23,7 @@ void write_report_dir(const std::filesystem::path& dir, const EvaluationRun& run
     out << "- Estimate " << i + 1 << ": `" << run.estimates[i].file.path.string() << "` ("
         << run.estimates[i].file.description() << ")\n";
   }
-  out << "\nSettings: " << settings_text(options) << ".\n\n"
+  out << "\nSettings: " << settings_text(options, run.ground_truth.file.trajectory.timed()) << ".\n\n"
       << markdown_table(run) << '\n'
       << "ATE: translation error after alignment. RPE: pose pairs along the estimate. t_rel / r_rel: "
          "mean KITTI devkit segment error (n/a when the trajectory is shorter than every window).\n\n";

@@ -117,12 +117,37 @@ void PlotPanel::draw(const std::vector<Series>& series, const std::string& title
     }
     if (pixels.size() >= 2) cv::polylines(clip, pixels, false, s.color, s.thickness, cv::LINE_AA);
   }
-  int y = plot_.y + 18;
+  draw_legend(series);
+}
+
+void PlotPanel::draw_legend(const std::vector<Series>& series) {
+  std::vector<std::pair<std::string, cv::Scalar>> entries;
+  int width = 0;
   for (const Series& s : series) {
     if (s.label.empty()) continue;
-    const int x = plot_.x + plot_.width - 230;
-    cv::line(image_, {x, y - 5}, {x + 24, y - 5}, s.color, 3, cv::LINE_AA);
-    text(image_, s.label.size() > 30 ? s.label.substr(0, 27) + "..." : s.label, {x + 30, y}, 0.45, kInk);
+    const std::string label = s.label.size() > 30 ? s.label.substr(0, 27) + "..." : s.label;
+    int baseline = 0;
+    width = std::max(width, cv::getTextSize(label, kFont, 0.45, 1, &baseline).width);
+    entries.emplace_back(label, s.color);
+  }
+  if (entries.empty()) return;
+  // In the top corner that hides the fewest data points; the white box keeps it readable.
+  const cv::Size size(width + 44, 20 * static_cast<int>(entries.size()) + 8);
+  const cv::Rect right(plot_.x + plot_.width - size.width - 8, plot_.y + 6, size.width, size.height);
+  const cv::Rect left(plot_.x + 8, plot_.y + 6, size.width, size.height);
+  const auto hidden = [&](const cv::Rect& r) {
+    std::size_t count = 0;
+    for (const Series& s : series)
+      for (const cv::Point2d& p : s.points) count += r.contains(to_pixel(p)) ? 1 : 0;
+    return count;
+  };
+  const cv::Rect box = hidden(left) < hidden(right) ? left : right;
+  cv::rectangle(image_, box, cv::Scalar(255, 255, 255), cv::FILLED);
+  cv::rectangle(image_, box, kGrid, 1);
+  int y = box.y + 19;
+  for (const auto& [label, color] : entries) {
+    cv::line(image_, {box.x + 8, y - 5}, {box.x + 32, y - 5}, color, 3, cv::LINE_AA);
+    text(image_, label, {box.x + 38, y}, 0.45, kInk);
     y += 20;
   }
 }

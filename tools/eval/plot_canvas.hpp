@@ -28,6 +28,7 @@ class PlotPanel {
 
  private:
   cv::Point to_pixel(const cv::Point2d& p) const;
+  void draw_legend(const std::vector<Series>& series);
 
   cv::Mat& image_;
   cv::Rect area_;
