@@ -78,7 +78,8 @@ json json_report(const EvaluationRun& run, const EvalOptions& options) {
 void write_json_report(const std::filesystem::path& file, const EvaluationRun& run, const EvalOptions& options) {
   std::ofstream out(file);
   if (!out) tools::usage_error("cannot write '" + file.string() + "'");
-  out << json_report(run, options).dump(2) << '\n';
+  // Paths are bytes, not necessarily UTF-8: replace what JSON cannot hold instead of failing.
+  out << json_report(run, options).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
   out.close();
   if (!out) tools::usage_error("error while writing '" + file.string() + "'");
 }
