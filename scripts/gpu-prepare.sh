@@ -4,7 +4,8 @@
 #   .device/    the GPU test, benchmark, adapter and agree programs with their shared libraries
 #   .devdata/   the opencv-doc images and a short generated stereo EuRoC sequence, as PGM
 # Needs a normal build in build/ first (scripts/test.sh), for orbgpu_pack_pgm and orbgpu-synth.
-#   usage: bash scripts/gpu-prepare.sh   then carry .device, .devdata/images.tar.xz, .devdata/euroc.tar.xz
+#   usage: bash scripts/gpu-prepare.sh
+#   then carry .device, .devdata/images.tar.xz, .devdata/euroc.tar.xz, .devdata/stereo.tar.xz
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bundle=${ORBGPU_DEVICE_BUNDLE:-scripts/device-bundle}
@@ -23,6 +24,12 @@ if [[ ! -f .devdata/images.tar.xz ]]; then
   build/tests/orbgpu_pack_pgm /usr/share/doc/opencv-doc/examples/data .devdata/images > /dev/null
   tar cJf .devdata/images.tar.xz -C .devdata/images .
 fi
+if [[ ! -f .devdata/stereo.tar.xz ]]; then
+  # The golden stereo pairs' derived inputs (PNG in tests/data) as PGM.
+  rm -rf .devdata/stereo && mkdir -p .devdata/stereo
+  build/tests/orbgpu_pack_pgm build/tests/golden-stereo/inputs .devdata/stereo > /dev/null
+  tar cJf .devdata/stereo.tar.xz -C .devdata/stereo .
+fi
 if [[ ! -f .devdata/euroc.tar.xz ]]; then
   # Half a second of the fast preset, stereo; its PNG frames become PGM (data.csv renamed to match).
   scratch=$(mktemp -d)
@@ -37,4 +44,4 @@ if [[ ! -f .devdata/euroc.tar.xz ]]; then
   rm -rf "$scratch"
   tar cJf .devdata/euroc.tar.xz -C .devdata euroc
 fi
-du -shc .device .devdata/images.tar.xz .devdata/euroc.tar.xz
+du -shc .device .devdata/images.tar.xz .devdata/euroc.tar.xz .devdata/stereo.tar.xz

@@ -8,17 +8,20 @@ set -uo pipefail
 what=" ${*:-all} "
 wants() { [[ $what == *" $1 "* || $what == *" all "* ]]; }
 out=${OUT:-/tmp/orbgpu-out}
-mkdir -p "$out" /tmp/orbgpu-img /tmp/orbgpu-golden
+mkdir -p "$out" /tmp/orbgpu-img /tmp/orbgpu-golden /tmp/orbgpu-golden-stereo /tmp/orbgpu-stereo-img
 tar xJf .devdata/images.tar.xz -C /tmp/orbgpu-img
 tar xJf tests/data/golden.tar.xz -C /tmp/orbgpu-golden
+tar xJf tests/data/golden-stereo.tar.xz -C /tmp/orbgpu-golden-stereo
+[[ -f .devdata/stereo.tar.xz ]] && tar xJf .devdata/stereo.tar.xz -C /tmp/orbgpu-stereo-img
 export ORBGPU_TEST_IMAGE_DIR=/tmp/orbgpu-img ORBGPU_BENCH_IMAGE_DIR=/tmp/orbgpu-img ORBGPU_GOLDEN_DIR=/tmp/orbgpu-golden
+export ORBGPU_GOLDEN_STEREO_DIR=/tmp/orbgpu-golden-stereo ORBGPU_STEREO_INPUT_DIR=/tmp/orbgpu-stereo-img
 nvidia-smi --query-gpu=name,driver_version,memory.total,clocks.max.sm --format=csv | tee "$out/gpu.txt"
 nproc | sed 's/^/cpu cores: /' | tee -a "$out/gpu.txt"
 grep -m1 'model name' /proc/cpuinfo | tee -a "$out/gpu.txt"
 if wants tests; then
   # The stage-by-stage checks first: where the output differs they name the first stage that does.
   # Full gtest output goes to the logs, so a step cut off by its cap still shows what passed.
-  first='ArithOnDevice.*:CudaStages.*'
+  first='ArithOnDevice.*:CudaStages.*:CudaStereoStages.*'
   timeout 30 .device/run orbgpu_cuda_tests --gtest_filter="$first" > "$out/cuda_stage_tests.log" 2>&1
   echo "cuda stage tests exit: $?"
   timeout 90 .device/run orbgpu_cuda_tests --gtest_filter="-$first" > "$out/cuda_tests.log" 2>&1
@@ -52,10 +55,11 @@ if wants bench; then
   echo "bench exit: $?"; grep -E "Cuda|Reference|Portable" "$out/bench.txt" | cut -c1-150
 fi
 if wants sanitize; then
-  filter='CudaApi.StereoPair*:CudaApi.DeviceMemoryInput:CudaStages.TexturedImage'
-  for tool in memcheck racecheck; do
+  filter='CudaApi.StereoPair*:CudaApi.DeviceMemoryInput:CudaApi.AsynchronousSubmitAndCollect:CudaStages.TexturedImage:CudaStereoApi.*'
+  for tool in memcheck racecheck synccheck initcheck; do
     timeout 30 compute-sanitizer --tool $tool --error-exitcode 9 .device/run orbgpu_cuda_tests \
       --gtest_filter="$filter" --gtest_brief=1 > "$out/sanitizer_$tool.log" 2>&1
     echo "compute-sanitizer $tool exit: $?"; grep -E "ERROR SUMMARY|RACECHECK SUMMARY|PASSED|FAILED" "$out/sanitizer_$tool.log" | head -8
+    head -c 20000 "$out/sanitizer_$tool.log" > "$out/sanitizer_${tool}_head.log"
   done
 fi

@@ -80,7 +80,8 @@ class CudaExtractor {
 
  private:
   friend std::vector<std::pair<std::string, float>> profile_stages(
-      CudaExtractor&, const std::vector<cv::Mat>&, const std::vector<LappingArea>&);
+      CudaExtractor&, const std::vector<cv::Mat>&, const std::vector<LappingArea>&,
+      const StereoCalibration*);
   friend struct PipelineSnapshot snapshot_pipeline(const CudaExtractor&);
   std::unique_ptr<Impl> impl_;
 };

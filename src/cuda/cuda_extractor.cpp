@@ -336,8 +336,9 @@ class CudaExtractor::Impl {
 
  public:
   std::vector<std::pair<std::string, float>> profile(const std::vector<cv::Mat>& images,
-                                                     const std::vector<LappingArea>& laps) {
-    submit_host(images, laps, images.size() == 2);
+                                                     const std::vector<LappingArea>& laps,
+                                                     const StereoCalibration* calibration) {
+    submit_host(images, laps, images.size() == 2, calibration);
     collect(images.size() == 2);  // plans, allocates and warms up
     begin_submission();
     std::vector<std::pair<std::string, cudaEvent_t>> events;
@@ -490,8 +491,9 @@ StereoFeatures CudaExtractor::collect_stereo() {
 std::vector<cv::Mat> CudaExtractor::pyramid(int image) const { return impl_->pyramid(image); }
 PipelineSnapshot snapshot_pipeline(const CudaExtractor& ex) { return ex.impl_->snapshot(); }
 std::vector<std::pair<std::string, float>> profile_stages(CudaExtractor& ex, const std::vector<cv::Mat>& images,
-                                                          const std::vector<LappingArea>& laps) {
-  return ex.impl_->profile(images, laps);
+                                                          const std::vector<LappingArea>& laps,
+                                                          const StereoCalibration* calibration) {
+  return ex.impl_->profile(images, laps, calibration);
 }
 void* CudaExtractor::stream() const { return impl_->stream(); }
 const ScaleTables& CudaExtractor::scales() const { return impl_->scales(); }

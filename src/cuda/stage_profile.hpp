@@ -11,10 +11,10 @@
 namespace orbgpu {
 
 // Device times of one frame's stages, measured with CUDA events around each stage of the
-// pipeline launched without the graph.
-std::vector<std::pair<std::string, float>> profile_stages(CudaExtractor& ex,
-                                                          const std::vector<cv::Mat>& images,
-                                                          const std::vector<LappingArea>& laps);
+// pipeline launched without the graph. A stereo pair with a calibration includes the matching.
+std::vector<std::pair<std::string, float>> profile_stages(
+    CudaExtractor& ex, const std::vector<cv::Mat>& images, const std::vector<LappingArea>& laps,
+    const StereoCalibration* calibration = nullptr);
 
 // The last frame's intermediate results, per level of image 0.
 struct PipelineSnapshot {
