@@ -25,6 +25,9 @@ if(TARGET orbgpu-synth)
   target_compile_definitions(orbgpu_eval_tests PRIVATE ORBGPU_SYNTH_EXE="$<TARGET_FILE:orbgpu-synth>")
   add_dependencies(orbgpu_eval_tests orbgpu-synth)
 endif()
+if(ORBGPU_IMAGE_CODECS)
+  target_compile_definitions(orbgpu_eval_tests PRIVATE ORBGPU_EVAL_PNG=1)  # --out-dir writes plots
+endif()
 target_compile_options(orbgpu_eval_tests PRIVATE -Wall -Wextra)
 gtest_discover_tests(orbgpu_eval_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS eval)
 

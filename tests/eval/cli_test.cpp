@@ -166,8 +166,10 @@ TEST_F(SynthSequence, KnownOffsetsGiveTheirRmseWithoutAlignment) {
   EXPECT_NE(table.find("noisy.txt"), std::string::npos) << table;
   EXPECT_NE(table.find("EuRoC/ASL sequence (mav0/state_groundtruth_estimate0/data.csv)"), std::string::npos);
   EXPECT_NE(table.find("TUM, timestamps in seconds, 61 poses"), std::string::npos) << table;
-  for (const char* file : {"report.md", "trajectories_top.png", "ate_over_time.png"})
-    EXPECT_TRUE(fs::exists(out_dir / file)) << file;
+  EXPECT_TRUE(fs::exists(out_dir / "report.md"));
+#ifdef ORBGPU_EVAL_PNG
+  for (const char* file : {"trajectories_top.png", "ate_over_time.png"}) EXPECT_TRUE(fs::exists(out_dir / file)) << file;
+#endif
   EXPECT_NE(read_text(out_dir / "report.md").find("| shifted.txt | 61 |"), std::string::npos);
 }
 

@@ -22,6 +22,12 @@ add_executable(orbgpu-eval
 # "common/tool_error.hpp" (header only) comes from tools/.
 target_include_directories(orbgpu-eval PRIVATE ${ORBGPU_SOURCE_DIR}/tools)
 target_link_libraries(orbgpu-eval PRIVATE orbgpu_eval CLI11::CLI11 nlohmann_json::nlohmann_json
-                      opencv_core opencv_imgproc opencv_imgcodecs)
+                      opencv_core opencv_imgproc)
+if(ORBGPU_IMAGE_CODECS)
+  target_sources(orbgpu-eval PRIVATE png_output.cpp)
+  target_link_libraries(orbgpu-eval PRIVATE opencv_imgcodecs)
+else()
+  target_sources(orbgpu-eval PRIVATE no_png_output.cpp)  # report.md without plots
+endif()
 target_compile_options(orbgpu-eval PRIVATE -Wall -Wextra)
 set_target_properties(orbgpu-eval PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -2,26 +2,14 @@
 
 #include <algorithm>
 
-#include <opencv2/imgcodecs.hpp>
-
-#include "common/tool_error.hpp"
 #include "plot_canvas.hpp"
+#include "png_output.hpp"
 #include "result_table.hpp"
 
 namespace orbgpu::eval_tool {
 namespace {
 
 const cv::Scalar kGroundTruthColor(0, 0, 0);
-
-void write_png(const std::filesystem::path& file, const cv::Mat& image) {
-  bool written = false;
-  try {
-    written = cv::imwrite(file.string(), image);
-  } catch (const cv::Exception& e) {
-    tools::usage_error("cannot write '" + file.string() + "': " + e.what());
-  }
-  if (!written) tools::usage_error("cannot write '" + file.string() + "'");
-}
 
 // The two axes a top view shows: all but the one along which the ground truth varies least
 // (z for EuRoC and TUM-VI, the camera's y for KITTI).
@@ -105,6 +93,7 @@ Figure kitti_curves(const std::filesystem::path& dir, const EvaluationRun& run) 
 }  // namespace
 
 std::vector<Figure> write_figures(const std::filesystem::path& dir, const EvaluationRun& run) {
+  if (!can_write_png()) return {};
   std::vector<Figure> figures{top_view(dir, run), error_over_time(dir, run)};
   const bool any_kitti = std::any_of(run.estimates.begin(), run.estimates.end(),
                                      [](const EstimateRun& e) { return !e.evaluation.kitti.per_length.empty(); });

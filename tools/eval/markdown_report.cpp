@@ -4,6 +4,7 @@
 
 #include "common/tool_error.hpp"
 #include "figures.hpp"
+#include "png_output.hpp"
 #include "result_table.hpp"
 
 namespace orbgpu::eval_tool {
@@ -27,6 +28,7 @@ void write_report_dir(const std::filesystem::path& dir, const EvaluationRun& run
       << markdown_table(run) << '\n'
       << "ATE: translation error after alignment. RPE: pose pairs along the estimate. t_rel / r_rel: "
          "mean KITTI devkit segment error (n/a when the trajectory is shorter than every window).\n\n";
+  if (!can_write_png()) out << "No plots: orbgpu-eval was built with ORBGPU_IMAGE_CODECS=OFF (no PNG output).\n";
   for (const Figure& figure : figures) out << "## " << figure.caption << "\n\n![" << figure.caption << "](" << figure.file << ")\n\n";
   out.close();
   if (!out) tools::usage_error("error while writing '" + file.string() + "'");
