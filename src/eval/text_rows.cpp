@@ -40,6 +40,13 @@ void split(std::string_view line, std::vector<std::string_view>& fields) {
   }
 }
 
+// The first line without a UTF-8 byte order mark (editors on Windows write one).
+std::string_view without_bom(std::string_view line, std::size_t number) {
+  constexpr std::string_view kBom = "\xEF\xBB\xBF";
+  if (number == 1 && line.substr(0, kBom.size()) == kBom) line.remove_prefix(kBom.size());
+  return line;
+}
+
 std::ifstream open(const std::filesystem::path& file) {
   std::error_code error;
   if (std::filesystem::is_directory(file, error)) throw DatasetError(file, 0, "is a folder, not a file");
@@ -57,7 +64,7 @@ void for_each_row(const std::filesystem::path& file, const std::function<void(co
   TextRow row;
   while (std::getline(in, text)) {
     ++row.line;
-    const std::string_view line = trim(text);
+    const std::string_view line = trim(without_bom(text, row.line));
     if (line.empty() || line.front() == '#') continue;
     split(line, row.fields);
     on_row(row);
@@ -70,7 +77,7 @@ std::optional<TextRow> first_row(const std::filesystem::path& file, std::string&
   TextRow row;
   while (std::getline(in, storage)) {
     ++row.line;
-    const std::string_view line = trim(storage);
+    const std::string_view line = trim(without_bom(storage, row.line));
     if (line.empty() || line.front() == '#') continue;
     split(line, row.fields);
     return row;

@@ -48,6 +48,13 @@ TEST(TrajectoryFile, TumWithEurocNanosecondsIsDetected) {
   EXPECT_NE(read.description().find("nanoseconds"), std::string::npos);
 }
 
+TEST(TrajectoryFile, ByteOrderMarkIsIgnored) {
+  const TempDir dir;
+  write_text(dir.path() / "bom.txt", "\xEF\xBB\xBF" "1.5 1 2 3 0 0 0 1\n2.5 1 2 4 0 0 0 1\n");
+  const TrajectoryFile read = read_trajectory_file(dir.path() / "bom.txt");
+  EXPECT_EQ(read.trajectory.timestamps, (std::vector<double>{1.5, 2.5}));
+}
+
 TEST(TrajectoryFile, KittiRoundTripIsExact) {
   const TempDir dir;
   Trajectory t = wavy_trajectory(30);
