@@ -5,15 +5,18 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(ORBGPU_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(ORBGPU_BUILD_BENCH "Build the Google Benchmark programs" ON)
-option(ORBGPU_BUILD_TOOLS "Build the command-line tools" ON)
+# Used as a subdirectory (add_subdirectory, FetchContent) orbgpu builds its libraries only, and
+# installs nothing unless asked to.
+option(ORBGPU_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(ORBGPU_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+option(ORBGPU_BUILD_TOOLS "Build the command-line tools" ${PROJECT_IS_TOP_LEVEL})
 option(ORBGPU_ENABLE_CUDA "Build the Cuda backend when nvcc is found" ON)
-option(ORBGPU_BUILD_SYNTH "Build the synthetic dataset generator and the EuRoC reader" ON)
+option(ORBGPU_BUILD_SYNTH "Build the synthetic dataset generator and the EuRoC reader" ${PROJECT_IS_TOP_LEVEL})
+option(ORBGPU_INSTALL "Generate the install rules and the CMake package" ${PROJECT_IS_TOP_LEVEL})
 # OFF keeps OpenCV's imgcodecs and videoio (and their large library closures) out of orbgpu-agree:
 # it then reads PGM frames only, takes no video and writes no PNG figures.
 option(ORBGPU_IMAGE_CODECS "Decode and write compressed images and video in the tools" ON)
@@ -43,11 +46,14 @@ endif()
 
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc features2d imgcodecs videoio)
 
-# Bit-exactness: no contraction of float expressions into FMA anywhere (spec 5.1).
+# Bit-exactness: no contraction of float expressions into FMA anywhere (docs/algorithm.md 5.1).
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>
                     $<$<COMPILE_LANGUAGE:CUDA>:-fmad=false>)
 
 add_subdirectory(src)
+add_subdirectory(src/agree)  # orbgpu_agree, orbgpu::agree
+# The libraries' interface to their users: the public headers are C++17.
+target_compile_features(orbgpu PUBLIC cxx_std_17)
 if(ORBGPU_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
@@ -60,5 +66,11 @@ if(ORBGPU_BUILD_BENCH)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/adapters/orbslam3/CMakeLists.txt)
   add_subdirectory(adapters/orbslam3)
+endif()
+if(ORBGPU_INSTALL)
+  include(cmake/orbgpuInstall.cmake)
+  if(ORBGPU_BUILD_TESTS)
+    add_subdirectory(tests/package)  # the installed and the subdirectory package, consumed
+  endif()
 endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/datasets.cmake OPTIONAL)

@@ -13,12 +13,16 @@ target_include_directories(orbgpu_orbslam3
 target_link_libraries(orbgpu_orbslam3 PUBLIC opencv_core PRIVATE orbgpu)
 target_compile_options(orbgpu_orbslam3 PRIVATE -Wall -Wextra)
 
-# orbgpu has no install rules of its own yet; it goes into this export set so that the exported
-# orbgpu_orbslam3 (a static library by default) can name it.
-install(TARGETS orbgpu_orbslam3 orbgpu EXPORT orbgpu_orbslam3Targets COMPONENT orbgpu_orbslam3)
+if(NOT ORBGPU_INSTALL)
+  return()
+endif()
+# The adapter's package builds on orbgpu's (cmake/orbgpuInstall.cmake): its config finds orbgpu
+# and its export names orbgpu::orbgpu instead of carrying the library itself.
+install(TARGETS orbgpu_orbslam3 EXPORT orbgpu_orbslam3Targets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT orbgpu_orbslam3
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT orbgpu_orbslam3
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT orbgpu_orbslam3)
 install(FILES include/ORBextractor.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/orbgpu_orbslam3
-        COMPONENT orbgpu_orbslam3)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/orbgpu DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         COMPONENT orbgpu_orbslam3)
 
 set(ORBGPU_ORBSLAM3_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/orbgpu_orbslam3)

@@ -12,7 +12,9 @@ add_library(orbgpu_io STATIC
   pgm_image.cpp
   sensor_calibration.cpp
   sensor_yaml.cpp)
-target_include_directories(orbgpu_io PUBLIC ${ORBGPU_SOURCE_DIR}/include)
+add_library(orbgpu::io ALIAS orbgpu_io)
+target_include_directories(orbgpu_io PUBLIC $<BUILD_INTERFACE:${ORBGPU_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:include>)
 target_link_libraries(orbgpu_io PUBLIC opencv_core)
 if(ORBGPU_IMAGE_CODECS)
   target_link_libraries(orbgpu_io PRIVATE opencv_imgcodecs)

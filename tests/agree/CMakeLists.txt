@@ -1,5 +1,5 @@
 # Tests of the agreement figures (orbgpu_agree) and of the orbgpu-agree tool.
-if(NOT TARGET orbgpu_agree)  # defined with the tools (tools/agree)
+if(NOT TARGET orbgpu_agree)  # src/agree
   return()
 endif()
 include(GoogleTest)

@@ -1,14 +1,8 @@
-# orbgpu_agree: comparison of two extraction results (src/agree), and the orbgpu-agree tool.
+# The orbgpu-agree tool, on orbgpu_agree (the comparison library of src/agree).
 if(NOT TARGET CLI11::CLI11)
   find_package(CLI11 CONFIG REQUIRED)
 endif()
 find_package(nlohmann_json CONFIG REQUIRED)
-
-file(GLOB ORBGPU_AGREE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/agree/*.cpp)
-add_library(orbgpu_agree STATIC ${ORBGPU_AGREE_SOURCES})
-add_library(orbgpu::agree ALIAS orbgpu_agree)
-target_link_libraries(orbgpu_agree PUBLIC orbgpu)
-target_compile_options(orbgpu_agree PRIVATE -Wall -Wextra)
 
 add_executable(orbgpu-agree
   main.cpp
