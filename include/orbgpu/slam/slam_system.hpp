@@ -1,0 +1,84 @@
+#pragma once
+// The stereo SLAM system: tracking in the caller's thread and local mapping in its own thread,
+// or in-line after each keyframe with SlamConfig::sequential (then the result depends only on
+// the input: byte-identical run to run and across feature backends).
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "orbgpu/features.hpp"
+#include "orbgpu/slam/frame_features.hpp"
+#include "orbgpu/slam/local_mapper.hpp"
+#include "orbgpu/slam/map.hpp"
+#include "orbgpu/slam/slam_config.hpp"
+#include "orbgpu/slam/tracker.hpp"
+
+namespace orbgpu::slam {
+
+struct FrameReport {
+  std::uint64_t frame = 0;
+  std::int64_t timestamp_ns = 0;
+  TrackingState state = TrackingState::NotInitialized;
+  int tracked_points = 0;
+  int stereo_points = 0;
+  bool keyframe = false;
+  bool new_map = false;            // a map was (re-)initialized at this frame
+  double tracking_ms = 0;
+  double local_mapping_ms = 0;     // sequential mode only (0 in threaded mode)
+  int map_keyframes = 0, map_points = 0;
+};
+
+struct PoseStamped {
+  std::int64_t timestamp_ns = 0;
+  Rigid3 T_wc;  // camera in world
+};
+
+class SlamSystem {
+ public:
+  SlamSystem(FrameContext context, SlamConfig config);
+  ~SlamSystem();
+  SlamSystem(const SlamSystem&) = delete;
+  SlamSystem& operator=(const SlamSystem&) = delete;
+
+  // Tracks one stereo frame (features with stereo matches). After a loss the map is reset and
+  // the next frame starts a new one (FrameReport::new_map).
+  FrameReport process(std::int64_t timestamp_ns, StereoFeatures features);
+  // Waits until local mapping has processed every keyframe.
+  void flush();
+
+  // Poses after flush(): every tracked frame (lost or uninitialized frames are left out, as
+  // ORB-SLAM does) and every keyframe that was not culled, oldest first.
+  std::vector<PoseStamped> camera_trajectory();
+  std::vector<PoseStamped> keyframe_trajectory();
+  int maps() const { return map_.map_count(); }
+  std::shared_ptr<const FrameContext> context() const { return context_; }
+
+ private:
+  struct Record {
+    std::int64_t timestamp_ns;
+    KeyFrame* reference;
+    Rigid3 T_cr;
+  };
+  void worker();
+
+  std::shared_ptr<const FrameContext> context_;
+  SlamConfig config_;
+  Map map_;
+  Tracker tracker_;
+  LocalMapper mapper_;
+  std::vector<Record> records_;
+  std::uint64_t next_frame_id_ = 0;
+
+  // Threaded mode.
+  std::mutex queue_mutex_;
+  std::condition_variable queue_cv_, idle_cv_;
+  std::deque<KeyFrame*> queue_;
+  bool busy_ = false, stop_ = false;
+  std::thread thread_;
+};
+
+}  // namespace orbgpu::slam

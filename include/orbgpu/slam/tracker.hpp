@@ -1,0 +1,68 @@
+#pragma once
+// Tracking (ORB-SLAM's Tracking for stereo, without relocalization): stereo initialization,
+// constant-velocity motion model, fallback against the reference keyframe, local-map tracking
+// and the keyframe decision. The caller holds the map's mutex around track().
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "orbgpu/slam/frame.hpp"
+#include "orbgpu/slam/map.hpp"
+#include "orbgpu/slam/slam_config.hpp"
+
+namespace orbgpu::slam {
+
+enum class TrackingState { NotInitialized, Ok, Lost };
+std::string to_string(TrackingState state);
+
+struct TrackResult {
+  TrackingState state = TrackingState::NotInitialized;
+  int inliers = 0;                   // map points matched (inliers of the last optimization)
+  KeyFrame* new_keyframe = nullptr;  // created at this frame: hand to local mapping
+  bool initialized = false;          // a (new) map was started at this frame
+  bool motion_model = false;         // tracked with the motion model (else reference keyframe)
+};
+
+class Tracker {
+ public:
+  Tracker(Map& map, SlamConfig config) : map_(map), config_(config) {}
+
+  TrackResult track(Frame frame, bool local_mapping_idle, int queued_keyframes);
+  // Forgets the map after a loss; the next frame starts a new map at the last tracked pose.
+  void reset();
+
+  // The frame of the last track() call, with its pose and reference keyframe.
+  const Frame& last_frame() const { return last_; }
+  TrackingState state() const { return state_; }
+
+ private:
+  bool initialize();
+  void update_last_frame();
+  bool track_motion_model();
+  bool track_reference_keyframe();
+  bool track_local_map();
+  void update_local_map();
+  void search_local_points();
+  int discard_outliers();
+  bool decide_keyframe(bool local_mapping_idle, int queued_keyframes) const;
+  KeyFrame* create_keyframe();
+
+  Map& map_;
+  SlamConfig config_;
+  TrackingState state_ = TrackingState::NotInitialized;
+  Frame current_, last_;
+  Rigid3 last_T_cr_;             // last frame relative to its reference keyframe
+  Rigid3 last_good_pose_;        // where a new map starts after a loss
+  bool has_velocity_ = false;
+  Rigid3 velocity_;              // T_cur_last of the last two frames
+  KeyFrame* reference_ = nullptr;
+  KeyFrame* last_keyframe_ = nullptr;
+  std::uint64_t last_keyframe_frame_id_ = 0;
+  int inliers_ = 0;
+  std::vector<KeyFrame*> local_keyframes_;
+  std::vector<MapPoint*> local_points_;
+  std::vector<std::unique_ptr<MapPoint>> temporary_points_;  // visual odometry points of the last frame
+};
+
+}  // namespace orbgpu::slam

@@ -1,0 +1,340 @@
+#include "orbgpu/slam/tracker.hpp"
+
+#include <algorithm>
+#include <map>
+#include <utility>
+
+#include "orbgpu/slam/keyframe_decision.hpp"
+#include "orbgpu/slam/orb_matcher.hpp"
+#include "orbgpu/slam/pose_optimizer.hpp"
+
+namespace orbgpu::slam {
+
+namespace {
+
+// Indices of keypoints with stereo depth, nearest first (ties by index).
+std::vector<int> by_depth(const FrameFeatures& f) {
+  std::vector<std::pair<float, int>> d;
+  for (int i = 0; i < f.size(); ++i)
+    if (f.depth[static_cast<std::size_t>(i)] > 0) d.emplace_back(f.depth[static_cast<std::size_t>(i)], i);
+  std::sort(d.begin(), d.end());
+  std::vector<int> out;
+  for (const auto& [depth, i] : d) out.push_back(i);
+  return out;
+}
+
+}  // namespace
+
+std::string to_string(TrackingState state) {
+  switch (state) {
+    case TrackingState::NotInitialized: return "not_initialized";
+    case TrackingState::Ok: return "ok";
+    case TrackingState::Lost: return "lost";
+  }
+  return "?";
+}
+
+void Tracker::reset() {
+  state_ = TrackingState::NotInitialized;
+  has_velocity_ = false;
+  reference_ = nullptr;
+  last_keyframe_ = nullptr;
+  local_keyframes_.clear();
+  local_points_.clear();
+  temporary_points_.clear();
+  map_.clear_active();
+}
+
+TrackResult Tracker::track(Frame frame, bool local_mapping_idle, int queued_keyframes) {
+  current_ = std::move(frame);
+  TrackResult result;
+  if (state_ == TrackingState::NotInitialized) {
+    current_.T_cw = last_good_pose_;
+    if (initialize()) {
+      result.state = state_ = TrackingState::Ok;
+      result.initialized = true;
+      result.new_keyframe = last_keyframe_;
+      result.inliers = inliers_;
+      last_good_pose_ = current_.T_cw;
+      last_T_cr_ = Rigid3::identity();
+    } else {
+      result.state = TrackingState::NotInitialized;
+      current_.reference = nullptr;
+    }
+    last_ = std::move(current_);
+    return result;
+  }
+
+  for (auto& p : last_.points)
+    if (p && p->replaced_by) p = p->resolve();
+  update_last_frame();
+  bool ok = false;
+  if (has_velocity_) {
+    ok = track_motion_model();
+    result.motion_model = ok;
+  }
+  if (!ok) ok = track_reference_keyframe();
+  current_.reference = reference_;
+  if (ok) ok = track_local_map();
+  temporary_points_.clear();  // current_ no longer refers to them (track_local_map drops them)
+  if (ok) {
+    state_ = TrackingState::Ok;
+    velocity_ = current_.T_cw * last_.T_cw.inverse();
+    has_velocity_ = true;
+    if (decide_keyframe(local_mapping_idle, queued_keyframes)) result.new_keyframe = create_keyframe();
+    for (std::size_t i = 0; i < current_.points.size(); ++i)
+      if (current_.points[i] && current_.outlier[i]) current_.points[i] = nullptr;
+    last_good_pose_ = current_.T_cw;
+  } else {
+    state_ = TrackingState::Lost;
+    for (auto& p : current_.points) p = nullptr;
+  }
+  result.state = state_;
+  result.inliers = ok ? inliers_ : 0;
+  if (current_.reference) last_T_cr_ = current_.T_cw * current_.reference->T_cw.inverse();
+  last_ = std::move(current_);
+  return result;
+}
+
+bool Tracker::initialize() {
+  const FrameFeatures& f = *current_.features;
+  int stereo = 0;
+  for (const float d : f.depth) stereo += d > 0 ? 1 : 0;
+  if (stereo <= config_.init_min_points) return false;
+  KeyFrame* kf = map_.create_keyframe(current_);
+  kf->is_root = true;
+  const ScaleTables& scales = current_.ctx->scales;
+  for (int i = 0; i < f.size(); ++i) {
+    if (f.depth[static_cast<std::size_t>(i)] <= 0) continue;
+    const Eigen::Vector3d x = current_.unproject_world(i);
+    MapPoint* p = map_.create_point(x, kf, f.descriptors.row(i));
+    p->add_observation(kf, i);
+    kf->add_point(p, i);
+    p->compute_distinctive_descriptor();
+    p->update_normal_and_depth(scales);
+    map_.add(p);
+    current_.points[static_cast<std::size_t>(i)] = p;
+  }
+  map_.add(kf);
+  local_keyframes_ = {kf};
+  local_points_ = kf->valid_points();
+  reference_ = last_keyframe_ = kf;
+  last_keyframe_frame_id_ = current_.id;
+  current_.reference = kf;
+  has_velocity_ = false;
+  inliers_ = static_cast<int>(local_points_.size());
+  return true;
+}
+
+void Tracker::update_last_frame() {
+  if (last_.reference) last_.T_cw = last_T_cr_ * last_.reference->T_cw;
+  if (last_keyframe_ && last_keyframe_frame_id_ == last_.id) return;
+  // Visual odometry points from the last frame's stereo depth, nearest first.
+  const FrameFeatures& f = *last_.features;
+  int n = 0;
+  for (const int i : by_depth(f)) {
+    MapPoint*& p = last_.points[static_cast<std::size_t>(i)];
+    if (!p || p->observation_count() < 1) {
+      temporary_points_.push_back(std::make_unique<MapPoint>(0, last_.unproject_world(i), nullptr, f.descriptors.row(i)));
+      p = temporary_points_.back().get();
+      last_.outlier[static_cast<std::size_t>(i)] = 0;
+    }
+    ++n;
+    if (f.depth[static_cast<std::size_t>(i)] > current_.ctx->th_depth && n > 100) break;
+  }
+}
+
+int Tracker::discard_outliers() {
+  int in_map = 0;
+  for (std::size_t i = 0; i < current_.points.size(); ++i) {
+    MapPoint* p = current_.points[i];
+    if (!p) continue;
+    if (current_.outlier[i]) {
+      current_.points[i] = nullptr;
+      current_.outlier[i] = 0;
+      p->track_in_view = false;
+      p->last_frame_seen = current_.id;
+    } else if (p->observation_count() > 0) {
+      ++in_map;
+    }
+  }
+  return in_map;
+}
+
+bool Tracker::track_motion_model() {
+  current_.T_cw = velocity_ * last_.T_cw;
+  std::fill(current_.points.begin(), current_.points.end(), nullptr);
+  constexpr double kTh = 7.0;
+  int n = search_by_projection(current_, last_, kTh);
+  if (n < 20) {
+    std::fill(current_.points.begin(), current_.points.end(), nullptr);
+    n = search_by_projection(current_, last_, 2 * kTh);
+  }
+  if (n < 20) return false;
+  optimize_pose(current_);
+  return discard_outliers() >= 10;
+}
+
+bool Tracker::track_reference_keyframe() {
+  if (!reference_) return false;
+  current_.T_cw = last_.T_cw;
+  std::fill(current_.points.begin(), current_.points.end(), nullptr);
+  // No vocabulary: the reference keyframe's points are searched around their projection
+  // under the last pose, in a wide window with a ratio test.
+  const int n = search_by_projection(current_, *reference_, 15.0, 0.7);
+  if (n < 15) return false;
+  optimize_pose(current_);
+  return discard_outliers() >= 10;
+}
+
+void Tracker::update_local_map() {
+  // Keyframes sharing points with the frame, then their best neighbours, children and parents.
+  std::map<KeyFrame*, int, ById<KeyFrame>> counter;
+  for (auto& p : current_.points) {
+    if (!p) continue;
+    if (p->bad) {
+      p = nullptr;
+      continue;
+    }
+    for (const auto& [kf, index] : p->observations()) ++counter[kf];
+  }
+  local_keyframes_.clear();
+  KeyFrame* best = nullptr;
+  int best_n = 0;
+  for (const auto& [kf, n] : counter) {
+    if (kf->bad) continue;
+    if (n > best_n) {
+      best_n = n;
+      best = kf;
+    }
+    local_keyframes_.push_back(kf);
+    kf->track_ref_frame = current_.id;
+  }
+  const std::size_t direct = local_keyframes_.size();
+  for (std::size_t k = 0; k < direct && local_keyframes_.size() < 80; ++k) {
+    KeyFrame* kf = local_keyframes_[k];
+    for (KeyFrame* n : kf->best_covisibles(10))
+      if (!n->bad && n->track_ref_frame != current_.id) {
+        n->track_ref_frame = current_.id;
+        local_keyframes_.push_back(n);
+        break;
+      }
+    for (KeyFrame* c : kf->children)
+      if (!c->bad && c->track_ref_frame != current_.id) {
+        c->track_ref_frame = current_.id;
+        local_keyframes_.push_back(c);
+        break;
+      }
+    if (kf->parent && !kf->parent->bad && kf->parent->track_ref_frame != current_.id) {
+      kf->parent->track_ref_frame = current_.id;
+      local_keyframes_.push_back(kf->parent);
+    }
+  }
+  if (best) {
+    reference_ = best;
+    current_.reference = best;
+  }
+  local_points_.clear();
+  for (KeyFrame* kf : local_keyframes_)
+    for (MapPoint* p : kf->points)
+      if (p && !p->bad && p->track_ref_frame != current_.id) {
+        p->track_ref_frame = current_.id;
+        local_points_.push_back(p);
+      }
+}
+
+void Tracker::search_local_points() {
+  for (auto& p : current_.points) {
+    if (!p) continue;
+    if (p->bad) {
+      p = nullptr;
+      continue;
+    }
+    ++p->visible;
+    p->last_frame_seen = current_.id;
+    p->track_in_view = false;
+  }
+  int to_match = 0;
+  for (MapPoint* p : local_points_) {
+    if (p->last_frame_seen == current_.id || p->bad) continue;
+    if (current_.is_in_frustum(*p, 0.5)) {
+      ++p->visible;
+      ++to_match;
+    }
+  }
+  if (to_match > 0) search_by_projection(current_, local_points_, 1.0, 0.8);
+}
+
+bool Tracker::track_local_map() {
+  // Visual odometry matches carry no map information: they are dropped here.
+  for (auto& p : current_.points)
+    if (p && p->observation_count() < 1) p = nullptr;
+  update_local_map();
+  search_local_points();
+  optimize_pose(current_);
+  inliers_ = 0;
+  for (std::size_t i = 0; i < current_.points.size(); ++i) {
+    MapPoint* p = current_.points[i];
+    if (!p) continue;
+    if (!current_.outlier[i]) {
+      ++p->found;
+      if (p->observation_count() > 0) ++inliers_;
+    } else {
+      current_.points[i] = nullptr;
+    }
+  }
+  return inliers_ >= config_.local_map_min_inliers;
+}
+
+bool Tracker::decide_keyframe(bool local_mapping_idle, int queued_keyframes) const {
+  KeyFrameDecisionInput in;
+  in.frame_id = current_.id;
+  in.last_keyframe_frame_id = last_keyframe_frame_id_;
+  in.max_frames = static_cast<int>(config_.fps);
+  in.local_mapping_idle = local_mapping_idle;
+  in.queued_keyframes = queued_keyframes;
+  in.map_keyframes = static_cast<int>(map_.keyframe_count());
+  in.inliers = inliers_;
+  in.reference_tracked = reference_ ? reference_->tracked_points(in.map_keyframes <= 2 ? 2 : 3) : 0;
+  const FrameFeatures& f = *current_.features;
+  for (int i = 0; i < f.size(); ++i) {
+    const float d = f.depth[static_cast<std::size_t>(i)];
+    if (d <= 0 || d >= current_.ctx->th_depth) continue;
+    const MapPoint* p = current_.points[static_cast<std::size_t>(i)];
+    if (p && !current_.outlier[static_cast<std::size_t>(i)]) ++in.tracked_close;
+    else ++in.untracked_close;
+  }
+  return need_new_keyframe(in);
+}
+
+KeyFrame* Tracker::create_keyframe() {
+  KeyFrame* kf = map_.create_keyframe(current_);
+  for (std::size_t i = 0; i < kf->points.size(); ++i)
+    if (current_.outlier[i]) kf->points[i] = nullptr;
+  reference_ = kf;
+  current_.reference = kf;
+  const FrameFeatures& f = *current_.features;
+  const ScaleTables& scales = current_.ctx->scales;
+  int n = 0;
+  for (const int i : by_depth(f)) {
+    MapPoint* p = current_.points[static_cast<std::size_t>(i)];
+    const bool create = !p || current_.outlier[static_cast<std::size_t>(i)] || p->observation_count() < 1;
+    if (create) {
+      MapPoint* q = map_.create_point(current_.unproject_world(i), kf, f.descriptors.row(i));
+      q->add_observation(kf, i);
+      kf->add_point(q, i);
+      q->compute_distinctive_descriptor();
+      q->update_normal_and_depth(scales);
+      map_.add(q);
+      current_.points[static_cast<std::size_t>(i)] = q;
+      current_.outlier[static_cast<std::size_t>(i)] = 0;
+    }
+    ++n;
+    if (f.depth[static_cast<std::size_t>(i)] > current_.ctx->th_depth && n > 100) break;
+  }
+  last_keyframe_ = kf;
+  last_keyframe_frame_id_ = current_.id;
+  return kf;
+}
+
+}  // namespace orbgpu::slam

@@ -1,0 +1,31 @@
+# Tests of orbgpu_slam (unit) and orbgpu-slam (integration on orbgpu-synth sequences).
+if(NOT DEFINED ORBGPU_SOURCE_DIR)
+  get_filename_component(ORBGPU_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+endif()
+if(NOT TARGET orbgpu_slam)
+  add_subdirectory(${ORBGPU_SOURCE_DIR}/src/slam ${CMAKE_CURRENT_BINARY_DIR}/orbgpu_slam)
+endif()
+include(GoogleTest)
+
+add_executable(orbgpu_slam_tests
+  test_keyframe_decision.cpp
+  test_local_bundle_adjustment.cpp
+  test_pose_optimizer.cpp
+  test_search_by_projection.cpp
+  test_triangulation.cpp)
+target_link_libraries(orbgpu_slam_tests PRIVATE orbgpu_slam GTest::gtest_main)
+gtest_discover_tests(orbgpu_slam_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS slam)
+
+if(TARGET orbgpu-slam AND TARGET orbgpu-synth)
+  if(NOT TARGET orbgpu_eval)
+    add_subdirectory(${ORBGPU_SOURCE_DIR}/src/eval ${CMAKE_CURRENT_BINARY_DIR}/orbgpu_eval)
+  endif()
+  add_executable(orbgpu_slam_cli_tests test_slam_cli.cpp)
+  target_link_libraries(orbgpu_slam_cli_tests PRIVATE orbgpu_eval orbgpu_io GTest::gtest_main)
+  target_compile_definitions(orbgpu_slam_cli_tests PRIVATE
+    ORBGPU_SLAM_EXE="$<TARGET_FILE:orbgpu-slam>" ORBGPU_SYNTH_EXE="$<TARGET_FILE:orbgpu-synth>")
+  add_dependencies(orbgpu_slam_cli_tests orbgpu-slam orbgpu-synth)
+  # One fixture sequence for all cases: the tests of a suite share it, so they run in one process.
+  add_test(NAME slam.cli COMMAND orbgpu_slam_cli_tests)
+  set_tests_properties(slam.cli PROPERTIES TIMEOUT 300 LABELS slam)
+endif()

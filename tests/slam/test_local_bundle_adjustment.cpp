@@ -1,0 +1,126 @@
+#include <algorithm>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "orbgpu/slam/local_bundle_adjustment.hpp"
+#include "orbgpu/slam/map.hpp"
+#include "slam_test_support.hpp"
+
+namespace orbgpu::slam {
+namespace {
+
+// Keyframes along a line observing one set of points; the first is the fixed root.
+struct BaScene {
+  Map map;
+  std::vector<KeyFrame*> kfs;
+  std::vector<Rigid3> true_poses;
+  std::vector<MapPoint*> points;
+  std::vector<Eigen::Vector3d> true_points;
+};
+
+void build(BaScene& s, unsigned seed) {
+  std::mt19937 rng(seed);
+  const auto ctx = testing::make_context();
+  std::vector<testing::ObservedPoint> obs;
+  std::uniform_int_distribution<int> octave(0, 2);
+  for (const auto& x : testing::random_scene(200, rng, ctx->camera))
+    obs.push_back({x, testing::random_descriptor(rng), octave(rng), 0});
+  for (int k = 0; k < 5; ++k) {
+    const Rigid3 T{so3_exp({0, 0.01 * k, 0}), {-0.15 * k, 0.02 * k, 0}};
+    std::vector<int> index_of;
+    Frame f(static_cast<std::uint64_t>(k), k, ctx, testing::observe(obs, T, *ctx, 0.0, rng, index_of, 6.0));
+    f.T_cw = T;
+    KeyFrame* kf = s.map.create_keyframe(f);
+    kf->is_root = k == 0;
+    s.kfs.push_back(kf);
+    s.true_poses.push_back(T);
+    if (k == 0) {
+      for (const auto& o : obs) {
+        s.points.push_back(s.map.create_point(o.position, kf, o.descriptor));
+        s.true_points.push_back(o.position);
+      }
+    }
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      if (index_of[i] < 0) continue;
+      s.points[i]->add_observation(kf, index_of[i]);
+      kf->add_point(s.points[i], index_of[i]);
+    }
+  }
+  for (MapPoint* p : s.points) {
+    p->update_normal_and_depth(ctx->scales);
+    s.map.add(p);
+  }
+  for (KeyFrame* kf : s.kfs) {
+    kf->update_connections();
+    s.map.add(kf);
+  }
+}
+
+double pose_error(const BaScene& s) {
+  double e = 0;
+  for (std::size_t k = 0; k < s.kfs.size(); ++k) e += (s.kfs[k]->T_cw.centre() - s.true_poses[k].centre()).norm();
+  return e;
+}
+
+double point_error(const BaScene& s) {
+  double e = 0;
+  for (std::size_t i = 0; i < s.points.size(); ++i) e += (s.points[i]->position - s.true_points[i]).norm();
+  return e / static_cast<double>(s.points.size());
+}
+
+TEST(LocalBundleAdjustment, ReducesAKnownPerturbation) {
+  BaScene s;
+  build(s, 21);
+  std::mt19937 rng(4);
+  std::normal_distribution<double> n(0, 1);
+  for (std::size_t k = 1; k < s.kfs.size(); ++k)
+    s.kfs[k]->T_cw = apply_left_update(s.kfs[k]->T_cw, {0.005 * n(rng), 0.005 * n(rng), 0.005 * n(rng)},
+                                       {0.03 * n(rng), 0.03 * n(rng), 0.03 * n(rng)});
+  for (MapPoint* p : s.points) p->position += Eigen::Vector3d(0.03 * n(rng), 0.03 * n(rng), 0.03 * n(rng));
+  const double before_pose = pose_error(s), before_point = point_error(s);
+  ASSERT_GT(before_pose, 0.05);
+
+  LocalBundleAdjustment ba(s.kfs.back());
+  EXPECT_EQ(ba.optimized_keyframes() + ba.fixed_keyframes(), 5);
+  ba.solve();
+  ba.apply(s.kfs[0]->ctx->scales);
+  EXPECT_LT(pose_error(s), 0.05 * before_pose);
+  EXPECT_LT(point_error(s), 0.1 * before_point);
+  EXPECT_EQ(s.kfs[0]->T_cw.t, s.true_poses[0].t);  // the root stays fixed
+}
+
+TEST(LocalBundleAdjustment, ErasesAWrongAssociation) {
+  BaScene s;
+  build(s, 22);
+  // Keyframe 2's keypoint of point a is wrongly associated with point b.
+  KeyFrame* kf = s.kfs[2];
+  MapPoint* a = nullptr;
+  MapPoint* b = nullptr;
+  for (std::size_t i = 0; i < s.points.size() && !b; ++i) {
+    MapPoint* p = s.points[i];
+    if (p->index_in(kf) < 0 || p->observations().size() < 4) continue;
+    if (!a) a = p;
+    else if ((p->position - a->position).norm() > 1.0) b = p;
+  }
+  ASSERT_TRUE(a && b);
+  const int ia = a->index_in(kf), ib = b->index_in(kf);
+  kf->erase_point(ib);
+  b->erase_observation(kf);
+  kf->erase_point(ia);
+  a->erase_observation(kf);
+  kf->add_point(b, ia);
+  b->add_observation(kf, ia);
+  const std::size_t b_index = static_cast<std::size_t>(std::find(s.points.begin(), s.points.end(), b) - s.points.begin());
+
+  LocalBundleAdjustment ba(s.kfs.back());
+  ba.solve();
+  EXPECT_GE(ba.apply(s.kfs[0]->ctx->scales), 1);
+  EXPECT_EQ(b->index_in(kf), -1);
+  EXPECT_EQ(kf->points[static_cast<std::size_t>(ia)], nullptr);
+  EXPECT_FALSE(b->bad);
+  EXPECT_LT((b->position - s.true_points[b_index]).norm(), 0.01);
+}
+
+}  // namespace
+}  // namespace orbgpu::slam

@@ -1,0 +1,228 @@
+// orbgpu-slam end to end on a short orbgpu-synth sequence: accuracy, determinism, bad input.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "orbgpu/eval/evaluation.hpp"
+#include "orbgpu/eval/ground_truth.hpp"
+#include "orbgpu/eval/trajectory_file.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status = -1;
+  std::string output;
+};
+
+Result run(const std::string& command, const fs::path& log) {
+  const int raw = std::system((command + " > '" + log.string() + "' 2>&1").c_str());
+  Result r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  std::ifstream in(log);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  r.output = ss.str();
+  return r;
+}
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<std::string> lines(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::string> out;
+  for (std::string l; std::getline(in, l);)
+    if (!l.empty()) out.push_back(l);
+  return out;
+}
+
+class SlamCli : public ::testing::Test {
+ protected:
+  static constexpr int kFrames = 60;  // 3 s at 20 Hz
+  static fs::path root_;
+  static fs::path sequence_;
+
+  static void SetUpTestSuite() {
+    root_ = fs::temp_directory_path() / ("orbgpu_slam_cli_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+    sequence_ = root_ / "seq";
+    const Result r = run(std::string(ORBGPU_SYNTH_EXE) + " --out '" + sequence_.string() +
+                             "' --duration 3 --seed 2 --preset handheld --threads 2",
+                         root_ / "synth.log");
+    ASSERT_EQ(r.status, 0) << r.output;
+  }
+  static void TearDownTestSuite() {
+    std::error_code ignored;
+    fs::remove_all(root_, ignored);
+  }
+
+  static Result slam(const fs::path& sequence, const fs::path& out, const std::string& flags) {
+    return run(std::string(ORBGPU_SLAM_EXE) + " '" + sequence.string() + "' --out '" + out.string() + "' --quiet " + flags,
+               root_ / (out.filename().string() + ".log"));
+  }
+
+  // A copy of the first `frames` frames of the sequence (both cameras), ground truth included.
+  static fs::path copy_sequence(const std::string& name, int frames) {
+    const fs::path dst = root_ / name;
+    fs::create_directories(dst / "mav0");
+    fs::copy(sequence_ / "mav0" / "state_groundtruth_estimate0", dst / "mav0" / "state_groundtruth_estimate0",
+             fs::copy_options::recursive);
+    for (const char* cam : {"cam0", "cam1"}) {
+      const fs::path src = sequence_ / "mav0" / cam;
+      fs::create_directories(dst / "mav0" / cam / "data");
+      fs::copy_file(src / "sensor.yaml", dst / "mav0" / cam / "sensor.yaml");
+      const auto csv = lines(src / "data.csv");
+      std::ofstream out(dst / "mav0" / cam / "data.csv");
+      out << csv[0] << '\n';
+      for (int i = 1; i <= frames; ++i) {
+        out << csv[static_cast<std::size_t>(i)] << '\n';
+        const std::string file = csv[static_cast<std::size_t>(i)].substr(csv[static_cast<std::size_t>(i)].find(',') + 1);
+        fs::copy_file(src / "data" / file, dst / "mav0" / cam / "data" / file);
+      }
+    }
+    return dst;
+  }
+};
+
+fs::path SlamCli::root_;
+fs::path SlamCli::sequence_;
+
+double ate_rmse(const fs::path& sequence, const fs::path& camera_trajectory) {
+  using namespace orbgpu::eval;
+  const GroundTruth gt = read_ground_truth(sequence);
+  const TrajectoryFile est = read_trajectory_file(camera_trajectory);
+  const Trajectory body = camera_to_body(est.trajectory, read_body_from_camera(sequence / "mav0"));
+  return evaluate(gt.file.trajectory, body, EvaluationSettings{}).ate.rmse;
+}
+
+TEST_F(SlamCli, SequentialRunTracksEveryFrameWithinTheAteBound) {
+  const fs::path out = root_ / "ref_a";
+  const Result r = slam(sequence_, out, "--backend reference --sequential --gt");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("ATE RMSE"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("0 lost"), std::string::npos) << r.output;
+  EXPECT_EQ(lines(out / "CameraTrajectory.txt").size(), static_cast<std::size_t>(kFrames));
+  EXPECT_GE(lines(out / "KeyFrameTrajectory.txt").size(), 2u);
+  EXPECT_LT(ate_rmse(sequence_, out / "CameraTrajectory.txt"), 0.03);
+  const std::string stats = read_file(out / "stats.json");
+  EXPECT_NE(stats.find("\"tracking_ms\""), std::string::npos);
+  EXPECT_NE(stats.find("\"ate_rmse_m\""), std::string::npos);
+  // The first line is the first frame at the origin of the world.
+  EXPECT_EQ(lines(out / "CameraTrajectory.txt")[0].find(" 0.000000000 0.000000000 0.000000000 0.000000000 0.000000000 0.000000000 1.000000000"),
+            lines(out / "CameraTrajectory.txt")[0].find(' '));
+}
+
+TEST_F(SlamCli, SequentialRunsAreByteIdenticalRunToRunAndAcrossBackends) {
+  const fs::path a = root_ / "det_a", b = root_ / "det_b", p = root_ / "det_portable";
+  ASSERT_EQ(slam(sequence_, a, "--backend reference --sequential").status, 0);
+  ASSERT_EQ(slam(sequence_, b, "--backend reference --sequential").status, 0);
+  ASSERT_EQ(slam(sequence_, p, "--backend portable --sequential").status, 0);
+  for (const char* f : {"CameraTrajectory.txt", "KeyFrameTrajectory.txt"}) {
+    const std::string ref = read_file(a / f);
+    ASSERT_FALSE(ref.empty());
+    EXPECT_EQ(ref, read_file(b / f)) << f << " differs run to run";
+    EXPECT_EQ(ref, read_file(p / f)) << f << " differs between Reference and Portable";
+  }
+}
+
+TEST_F(SlamCli, ThreadedLocalMappingTracksTheSequence) {
+  const fs::path out = root_ / "threaded";
+  const Result r = slam(sequence_, out, "--backend reference");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(lines(out / "CameraTrajectory.txt").size(), static_cast<std::size_t>(kFrames));
+  EXPECT_LT(ate_rmse(sequence_, out / "CameraTrajectory.txt"), 0.03);
+}
+
+TEST_F(SlamCli, MissingImageIsASkippedFrame) {
+  const fs::path seq = copy_sequence("missing", 20);
+  const auto csv = lines(seq / "mav0" / "cam0" / "data.csv");
+  const std::string file = csv[11].substr(csv[11].find(',') + 1);  // frame 10
+  fs::remove(seq / "mav0" / "cam0" / "data" / file);
+  const fs::path out = root_ / "missing_out";
+  const Result r = slam(seq, out, "--sequential");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("frame 10 skipped"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 skipped"), std::string::npos) << r.output;
+  EXPECT_EQ(lines(out / "CameraTrajectory.txt").size(), 19u);
+  EXPECT_NE(read_file(out / "stats.json").find("\"skipped\""), std::string::npos);
+}
+
+TEST_F(SlamCli, UnequalLeftRightTimestampsSkipTheFrame) {
+  const fs::path seq = copy_sequence("unequal", 20);
+  const fs::path csv_path = seq / "mav0" / "cam1" / "data.csv";
+  auto csv = lines(csv_path);
+  const std::string ts = csv[6].substr(0, csv[6].find(','));
+  csv[6] = std::to_string(std::stoll(ts) + 1000) + csv[6].substr(csv[6].find(','));  // frame 5, 1 us late
+  std::ofstream(csv_path) << [&] {
+    std::string s;
+    for (const auto& l : csv) s += l + "\n";
+    return s;
+  }();
+  const fs::path out = root_ / "unequal_out";
+  const Result r = slam(seq, out, "--sequential");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("cam0 frame " + ts + " has no cam1 frame"), std::string::npos) << r.output;
+  EXPECT_EQ(lines(out / "CameraTrajectory.txt").size(), 19u);
+}
+
+TEST_F(SlamCli, CameraWithoutCalibrationIsAnError) {
+  const fs::path seq = copy_sequence("uncalibrated", 3);
+  fs::remove(seq / "mav0" / "cam1" / "sensor.yaml");
+  const Result r = slam(seq, root_ / "uncalibrated_out", "");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("cam1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("calibration"), std::string::npos) << r.output;
+}
+
+TEST_F(SlamCli, BadUsageAndUnreadableInputExitWithTwo) {
+  EXPECT_EQ(slam(root_ / "does_not_exist", root_ / "x_out", "").status, 2);
+  EXPECT_EQ(run(std::string(ORBGPU_SLAM_EXE) + " '" + sequence_.string() + "'", root_ / "noout.log").status, 2);
+  EXPECT_EQ(slam(sequence_, root_ / "y_out", "--backend nonsense").status, 2);
+}
+
+TEST_F(SlamCli, KittiLayoutIsRead) {
+  // A KITTI odometry folder made of the synthetic images: calib.txt (P0, P1), times.txt.
+  const fs::path kitti = root_ / "kitti";
+  fs::create_directories(kitti / "image_0");
+  fs::create_directories(kitti / "image_1");
+  std::ofstream times(kitti / "times.txt");
+  for (int cam = 0; cam < 2; ++cam) {
+    const auto csv = lines(sequence_ / "mav0" / ("cam" + std::to_string(cam)) / "data.csv");
+    for (int i = 0; i < 20; ++i) {
+      const std::string& line = csv[static_cast<std::size_t>(i + 1)];
+      char name[16];
+      std::snprintf(name, sizeof(name), "%06d.png", i);
+      fs::copy_file(sequence_ / "mav0" / ("cam" + std::to_string(cam)) / "data" / line.substr(line.find(',') + 1),
+                    kitti / ("image_" + std::to_string(cam)) / name);
+      if (cam == 0) times << i * 0.05 << '\n';
+    }
+  }
+  times.close();
+  // The synthetic rig: fx = fy = 458, (cx, cy) = (367, 248), baseline 0.11 m.
+  std::ofstream(kitti / "calib.txt") << "P0: 458 0 367 0 0 458 248 0 0 0 1 0\n"
+                                        "P1: 458 0 367 -50.38 0 458 248 0 0 0 1 0\n";
+  const fs::path out = root_ / "kitti_out";
+  const Result r = slam(kitti, out, "--sequential");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("20 tracked"), std::string::npos) << r.output;
+  const auto traj = lines(out / "CameraTrajectory.txt");
+  ASSERT_EQ(traj.size(), 20u);
+  EXPECT_EQ(traj[1].substr(0, traj[1].find(' ')), "50000000");  // 0.05 s in nanoseconds
+}
+
+}  // namespace

@@ -1,0 +1,54 @@
+#include "slam_options.hpp"
+
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "common/command_line.hpp"
+#include "common/extractor_flags.hpp"
+#include "common/tool_error.hpp"
+
+namespace orbgpu::tools {
+
+bool parse_slam_options(int argc, char** argv, SlamOptions& options) {
+  CLI::App app{
+      "Stereo SLAM (tracking and local mapping in the ORB-SLAM2/3 architecture, no loop closing) on "
+      "orbgpu features. Writes OUT/CameraTrajectory.txt, OUT/KeyFrameTrajectory.txt (TUM: timestamp "
+      "tx ty tz qx qy qz qw, cam0 in the world = cam0 of the first frame) and OUT/stats.json.",
+      "orbgpu-slam"};
+  std::string backend = "reference";
+  std::string settings;
+  bool quiet = false;
+  ExtractorFlags flags;
+  app.add_option("SEQUENCE", options.sequence, "EuRoC/ASL folder (holding mav0/) or KITTI odometry sequence folder")
+      ->required();
+  app.add_option("--out,-o", options.out_dir, "Output folder")->required();
+  app.add_option("--backend", backend, "Feature backend: reference, portable or cuda")->capture_default_str();
+  app.add_flag("--sequential", options.slam.sequential,
+               "Local mapping in-line after each keyframe (deterministic: byte-identical output)");
+  app.add_flag("--gt", options.gt, "Evaluate against the sequence's ground truth (ATE, SE(3), body frame)");
+  app.add_option("--max-frames", options.max_frames, "Process only the first N frames (0: all)");
+  app.add_flag("--quiet", quiet, "No progress bar");
+  flags.add_to(app, settings, "Ignored for stereo (pinhole stereo uses lapping {0, 0})",
+               "ORB-SLAM3 settings YAML: ORBextractor.*, Stereo.ThDepth, Camera.fps");
+  if (!parse_command_line(app, argc, argv)) return false;
+  try {
+    options.backend = parse_backend(backend);
+  } catch (const std::exception& e) {
+    usage_error(std::string("--backend: ") + e.what());
+  }
+  options.extractor = flags.resolve(settings);
+  if (!settings.empty()) {
+    try {
+      const slam::SlamConfig defaults = options.slam;
+      options.slam = slam::load_slam_settings(settings, defaults);
+      options.fps_from_settings = options.slam.fps != defaults.fps;
+    } catch (const std::exception& e) {
+      usage_error(std::string("--settings: ") + e.what());
+    }
+  }
+  options.progress = !quiet;
+  return true;
+}
+
+}  // namespace orbgpu::tools

@@ -1,0 +1,26 @@
+#pragma once
+// The command line of orbgpu-slam.
+#include <cstddef>
+#include <string>
+
+#include "orbgpu/extractor.hpp"
+#include "orbgpu/slam/slam_config.hpp"
+
+namespace orbgpu::tools {
+
+struct SlamOptions {
+  std::string sequence;
+  std::string out_dir;
+  Backend backend = Backend::Reference;
+  ExtractorConfig extractor;
+  slam::SlamConfig slam;
+  bool fps_from_settings = false;
+  bool gt = false;
+  bool progress = true;
+  std::size_t max_frames = 0;  // 0: all
+};
+
+// Returns false when --help was printed; throws ToolError (usage) for bad options.
+bool parse_slam_options(int argc, char** argv, SlamOptions& options);
+
+}  // namespace orbgpu::tools

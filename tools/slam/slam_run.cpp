@@ -1,0 +1,119 @@
+#include "slam_run.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "ate_report.hpp"
+#include "common/tool_error.hpp"
+#include "orbgpu/io/euroc.hpp"
+#include "orbgpu/slam/stereo_sequence.hpp"
+#include "orbgpu/slam/trajectory_io.hpp"
+#include "progress_line.hpp"
+#include "stats_json.hpp"
+
+namespace orbgpu::tools {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+}  // namespace
+
+RunSummary run_slam(const SlamOptions& options) {
+  std::unique_ptr<slam::StereoSequence> sequence;
+  try {
+    sequence = slam::StereoSequence::open(options.sequence);
+  } catch (const std::exception& e) {
+    usage_error(e.what());
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(options.out_dir, ec);
+  if (ec) usage_error("cannot create " + options.out_dir + ": " + ec.message());
+
+  slam::SlamConfig config = options.slam;
+  if (!options.fps_from_settings) config.fps = sequence->fps();
+  std::unique_ptr<Extractor> extractor;
+  try {
+    extractor = std::make_unique<Extractor>(options.extractor, options.backend);
+  } catch (const std::exception& e) {
+    usage_error(std::string("--backend ") + to_string(options.backend) + ": " + e.what());
+  }
+  slam::FrameContext context;
+  context.camera = sequence->camera();
+  context.scales = extractor->scales();
+  context.th_depth = config.th_depth_baselines * context.camera.baseline();
+  slam::SlamSystem system(context, config);
+  const StereoCalibration calibration{static_cast<float>(context.camera.fx), static_cast<float>(context.camera.bf)};
+
+  RunSummary summary;
+  summary.sequence_description = sequence->description();
+  summary.warnings = sequence->warnings();
+  for (const auto& w : summary.warnings) std::cerr << "orbgpu-slam: warning: " << w << '\n';
+  std::size_t n = sequence->size();
+  if (options.max_frames > 0 && options.max_frames < n) n = options.max_frames;
+  ProgressLine progress(n, options.progress);
+  const auto start = Clock::now();
+  std::size_t loaded = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    FrameStats stats;
+    slam::StereoImages images;
+    try {
+      images = sequence->load(i);
+    } catch (const io::DatasetError& e) {
+      stats.skipped = true;
+      stats.skip_reason = e.what();
+      stats.report.timestamp_ns = sequence->timestamp_ns(i);
+      std::cerr << (options.progress ? "\n" : "") << "orbgpu-slam: warning: frame " << i << " skipped: " << e.what() << '\n';
+      summary.frames.push_back(stats);
+      ++summary.skipped;
+      continue;
+    }
+    ++loaded;
+    const auto t0 = Clock::now();
+    StereoFeatures features = extractor->extract_stereo(images.left, images.right, calibration);
+    stats.features_ms = ms(t0, Clock::now());
+    stats.report = system.process(images.timestamp_ns, std::move(features));
+    const auto& r = stats.report;
+    if (r.new_map && system.maps() > 1)
+      std::cerr << (options.progress ? "\n" : "") << "orbgpu-slam: new map #" << system.maps() << " initialized at frame " << i
+                << " (tracking was lost; relocalization is not implemented)\n";
+    if (r.state == slam::TrackingState::Lost)
+      std::cerr << (options.progress ? "\n" : "") << "orbgpu-slam: tracking lost at frame " << i << " (timestamp "
+                << r.timestamp_ns << ")\n";
+    summary.tracked += r.state == slam::TrackingState::Ok ? 1 : 0;
+    summary.lost += r.state == slam::TrackingState::Lost ? 1 : 0;
+    summary.uninitialized += r.state == slam::TrackingState::NotInitialized ? 1 : 0;
+    summary.mean_tracking_ms += r.tracking_ms;
+    summary.mean_features_ms += stats.features_ms;
+    summary.mean_local_mapping_ms += r.local_mapping_ms;
+    summary.frames.push_back(stats);
+    progress.update(i + 1, to_string(r.state) + ", " + std::to_string(r.tracked_points) + " points, " +
+                               std::to_string(r.map_keyframes) + " keyframes");
+  }
+  system.flush();
+  summary.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  progress.finish();
+  if (loaded == 0 && n > 0) usage_error("no frame of " + options.sequence + " could be read");
+  if (loaded > 0) {
+    summary.mean_tracking_ms /= static_cast<double>(loaded);
+    summary.mean_features_ms /= static_cast<double>(loaded);
+    summary.mean_local_mapping_ms /= static_cast<double>(loaded);
+  }
+  const auto camera = system.camera_trajectory();
+  const auto keyframes = system.keyframe_trajectory();
+  const std::filesystem::path out(options.out_dir);
+  try {
+    slam::write_tum(out / "CameraTrajectory.txt", camera);
+    slam::write_tum(out / "KeyFrameTrajectory.txt", keyframes);
+  } catch (const std::exception& e) {
+    usage_error(e.what());
+  }
+  summary.keyframes = keyframes.size();
+  summary.maps = system.maps();
+  if (!summary.frames.empty()) summary.map_points = static_cast<std::size_t>(summary.frames.back().report.map_points);
+  if (options.gt) evaluate_against_ground_truth(options.sequence, camera, sequence->body_from_cam0(), summary);
+  write_stats_json(out / "stats.json", options, summary);
+  return summary;
+}
+
+}  // namespace orbgpu::tools

@@ -1,0 +1,36 @@
+#pragma once
+// One orbgpu-slam run: reads the sequence, extracts, tracks and maps, writes the outputs.
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "orbgpu/slam/slam_system.hpp"
+#include "slam_options.hpp"
+
+namespace orbgpu::tools {
+
+struct FrameStats {
+  slam::FrameReport report;
+  bool skipped = false;      // the images could not be read
+  std::string skip_reason;
+  double features_ms = 0;    // extraction of both images and stereo matching
+};
+
+struct RunSummary {
+  std::string sequence_description;
+  std::vector<FrameStats> frames;
+  std::vector<std::string> warnings;
+  std::size_t tracked = 0, lost = 0, skipped = 0, uninitialized = 0;
+  std::size_t keyframes = 0, map_points = 0;
+  int maps = 0;
+  double wall_s = 0;
+  double mean_tracking_ms = 0, mean_features_ms = 0, mean_local_mapping_ms = 0;
+  std::optional<double> ate_rmse_m;
+  std::string ate_note;
+};
+
+// Throws ToolError (usage) for unreadable input or an unwritable output folder.
+RunSummary run_slam(const SlamOptions& options);
+
+}  // namespace orbgpu::tools

@@ -1,0 +1,62 @@
+#include "stats_json.hpp"
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "common/tool_error.hpp"
+
+namespace orbgpu::tools {
+
+void write_stats_json(const std::filesystem::path& file, const SlamOptions& options, const RunSummary& summary) {
+  nlohmann::ordered_json j;
+  j["sequence"] = summary.sequence_description;
+  j["backend"] = to_string(options.backend);
+  j["sequential"] = options.slam.sequential;
+  j["warnings"] = summary.warnings;
+  auto& frames = j["frames"];
+  frames = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < summary.frames.size(); ++i) {
+    const FrameStats& f = summary.frames[i];
+    nlohmann::ordered_json o;
+    o["index"] = i;
+    o["timestamp"] = f.report.timestamp_ns;
+    if (f.skipped) {
+      o["state"] = "skipped";
+      o["reason"] = f.skip_reason;
+    } else {
+      o["state"] = slam::to_string(f.report.state);
+      o["tracked_points"] = f.report.tracked_points;
+      o["stereo_points"] = f.report.stereo_points;
+      o["keyframe"] = f.report.keyframe;
+      o["new_map"] = f.report.new_map;
+      o["features_ms"] = f.features_ms;  // extraction of both images and stereo matching
+      o["tracking_ms"] = f.report.tracking_ms;
+      o["local_mapping_ms"] = f.report.local_mapping_ms;
+      o["map_keyframes"] = f.report.map_keyframes;
+      o["map_points"] = f.report.map_points;
+    }
+    frames.push_back(o);
+  }
+  auto& s = j["summary"];
+  s["frames"] = summary.frames.size();
+  s["tracked"] = summary.tracked;
+  s["lost"] = summary.lost;
+  s["skipped"] = summary.skipped;
+  s["not_initialized"] = summary.uninitialized;
+  s["keyframes"] = summary.keyframes;
+  s["map_points"] = summary.map_points;
+  s["maps"] = summary.maps;
+  s["wall_s"] = summary.wall_s;
+  s["mean_fps"] = summary.wall_s > 0 ? static_cast<double>(summary.frames.size()) / summary.wall_s : 0.0;
+  s["mean_features_ms"] = summary.mean_features_ms;
+  s["mean_tracking_ms"] = summary.mean_tracking_ms;
+  s["mean_local_mapping_ms"] = summary.mean_local_mapping_ms;
+  if (summary.ate_rmse_m) s["ate_rmse_m"] = *summary.ate_rmse_m;
+  if (!summary.ate_note.empty()) s["ate_note"] = summary.ate_note;
+  std::ofstream out(file);
+  out << j.dump(1) << '\n';
+  if (!out) usage_error("cannot write " + file.string());
+}
+
+}  // namespace orbgpu::tools
