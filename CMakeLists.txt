@@ -16,6 +16,7 @@ option(ORBGPU_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP
 option(ORBGPU_BUILD_TOOLS "Build the command-line tools" ${PROJECT_IS_TOP_LEVEL})
 option(ORBGPU_ENABLE_CUDA "Build the Cuda backend when nvcc is found" ON)
 option(ORBGPU_BUILD_SYNTH "Build the synthetic dataset generator and the EuRoC reader" ${PROJECT_IS_TOP_LEVEL})
+option(ORBGPU_BUILD_PYTHON "Build the Python extension module (pip install . sets it)" OFF)
 option(ORBGPU_INSTALL "Generate the install rules and the CMake package" ${PROJECT_IS_TOP_LEVEL})
 # OFF keeps OpenCV's imgcodecs and videoio (and their large library closures) out of orbgpu-agree:
 # it then reads PGM frames only, takes no video and writes no PNG figures.
@@ -66,6 +67,12 @@ if(ORBGPU_BUILD_BENCH)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/adapters/orbslam3/CMakeLists.txt)
   add_subdirectory(adapters/orbslam3)
+endif()
+if(ORBGPU_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+if(ORBGPU_BUILD_TESTS AND ORBGPU_PYTHON_ENV AND EXISTS ${ORBGPU_PYTHON_ENV}/bin/python)
+  add_subdirectory(python/tests)  # pip install . into a scratch folder, then pytest
 endif()
 if(ORBGPU_INSTALL)
   include(cmake/orbgpuInstall.cmake)

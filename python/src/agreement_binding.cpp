@@ -1,0 +1,101 @@
+// The agreement between two extraction results (orbgpu/agreement.hpp).
+#include <string>
+
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
+
+#include "arrays.hpp"
+#include "bindings.hpp"
+#include "orbgpu/agreement.hpp"
+
+namespace nb = nanobind;
+using namespace nb::literals;
+
+namespace orbgpu::python {
+namespace {
+
+// One side: (keypoints, descriptors) or (keypoints, descriptors, mono_count).
+Features side_features(const nb::handle& side, const char* name) {
+  const bool sequence = nb::isinstance<nb::tuple>(side) || nb::isinstance<nb::list>(side);
+  const std::size_t n = sequence ? nb::len(side) : 0;
+  if (n != 2 && n != 3)
+    throw std::invalid_argument(std::string("orbgpu: ") + name +
+                                " must be (keypoints, descriptors) or (keypoints, descriptors, "
+                                "mono_count), as Extractor.extract or read_dump return them");
+  const int mono = n == 3 ? nb::cast<int>(side[2]) : -1;
+  return features_from_arrays(side[0], side[1], mono);
+}
+
+nb::dict mismatch_dict(const KeypointMismatch& k) {
+  nb::dict d;
+  d["kind"] = to_string(k.kind);
+  d["reference_index"] = k.reference_index;
+  d["candidate_index"] = k.candidate_index;
+  d["hamming"] = k.hamming;
+  return d;
+}
+
+}  // namespace
+
+void bind_agreement(nb::module_& m) {
+  nb::class_<OctaveAgreement>(m, "OctaveAgreement", "The agreement figures of one octave.")
+      .def_ro("reference_count", &OctaveAgreement::reference_count)
+      .def_ro("candidate_count", &OctaveAgreement::candidate_count)
+      .def_ro("exact_matched", &OctaveAgreement::exact_matched)
+      .def_ro("position_matched", &OctaveAgreement::position_matched)
+      .def_ro("identical_descriptors", &OctaveAgreement::identical_descriptors)
+      .def_ro("equal_bits", &OctaveAgreement::equal_bits)
+      .def_prop_ro("exact_matched_rate", &OctaveAgreement::exact_matched_rate)
+      .def_prop_ro("position_rate", &OctaveAgreement::position_rate)
+      .def_prop_ro("bit_agreement", &OctaveAgreement::bit_agreement)
+      .def_prop_ro("identical_descriptor_rate", &OctaveAgreement::identical_descriptor_rate);
+
+  nb::class_<FrameAgreement>(m, "FrameAgreement",
+                             "How far a candidate extraction is from a reference, all bitwise.")
+      .def_ro("reference_count", &FrameAgreement::reference_count)
+      .def_ro("candidate_count", &FrameAgreement::candidate_count)
+      .def_ro("rows", &FrameAgreement::rows)
+      .def_ro("reference_mono_count", &FrameAgreement::reference_mono_count)
+      .def_ro("candidate_mono_count", &FrameAgreement::candidate_mono_count)
+      .def_ro("exact_same_index", &FrameAgreement::exact_same_index)
+      .def_ro("identical_rows", &FrameAgreement::identical_rows)
+      .def_ro("exact_matched", &FrameAgreement::exact_matched)
+      .def_ro("position_matched", &FrameAgreement::position_matched)
+      .def_ro("identical_descriptors", &FrameAgreement::identical_descriptors)
+      .def_ro("equal_bits", &FrameAgreement::equal_bits)
+      .def_ro("mismatch_count", &FrameAgreement::mismatch_count)
+      .def_ro("per_octave", &FrameAgreement::per_octave)
+      .def_prop_ro("hamming_histogram", [](const FrameAgreement& f) {
+        return std::vector<std::int64_t>(f.hamming_histogram.begin(), f.hamming_histogram.end());
+      })
+      .def_prop_ro("mismatches", [](const FrameAgreement& f) {
+        nb::list out;
+        for (const KeypointMismatch& k : f.mismatches) out.append(mismatch_dict(k));
+        return out;
+      })
+      .def_prop_ro("exact_same_index_rate", &FrameAgreement::exact_same_index_rate)
+      .def_prop_ro("identical_row_rate", &FrameAgreement::identical_row_rate)
+      .def_prop_ro("exact_matched_rate", &FrameAgreement::exact_matched_rate)
+      .def_prop_ro("position_rate", &FrameAgreement::position_rate)
+      .def_prop_ro("bit_agreement", &FrameAgreement::bit_agreement)
+      .def_prop_ro("identical_descriptor_rate", &FrameAgreement::identical_descriptor_rate)
+      .def("identical", &FrameAgreement::identical,
+           "Both outputs equal in every bit, order and mono count included.")
+      .def("__repr__", [](const FrameAgreement& f) {
+        return "FrameAgreement(reference=" + std::to_string(f.reference_count) + ", candidate=" +
+               std::to_string(f.candidate_count) + ", identical_rows=" +
+               std::to_string(f.identical_rows) + ", identical=" + (f.identical() ? "True" : "False") + ")";
+      });
+
+  m.def("compare_features", [](const nb::handle& reference, const nb::handle& candidate,
+                               int max_mismatches) {
+          CompareOptions options;
+          options.max_mismatches = max_mismatches;
+          return compare_features(side_features(reference, "reference"),
+                                  side_features(candidate, "candidate"), options);
+        }, "reference"_a, "candidate"_a, "max_mismatches"_a = 20,
+        "Compares two extraction results, each (keypoints, descriptors[, mono_count]); a missing "
+        "mono_count means all keypoints.");
+}
+
+}  // namespace orbgpu::python
