@@ -21,7 +21,7 @@ if(TARGET orbgpu-slam AND TARGET orbgpu-synth)
     add_subdirectory(${ORBGPU_SOURCE_DIR}/src/eval ${CMAKE_CURRENT_BINARY_DIR}/orbgpu_eval)
   endif()
   add_executable(orbgpu_slam_cli_tests test_slam_cli.cpp)
-  target_link_libraries(orbgpu_slam_cli_tests PRIVATE orbgpu_eval orbgpu_io GTest::gtest_main)
+  target_link_libraries(orbgpu_slam_cli_tests PRIVATE orbgpu_eval orbgpu_io opencv_imgcodecs GTest::gtest_main)
   target_compile_definitions(orbgpu_slam_cli_tests PRIVATE
     ORBGPU_SLAM_EXE="$<TARGET_FILE:orbgpu-slam>" ORBGPU_SYNTH_EXE="$<TARGET_FILE:orbgpu-synth>")
   add_dependencies(orbgpu_slam_cli_tests orbgpu-slam orbgpu-synth)

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "orbgpu/eval/evaluation.hpp"
 #include "orbgpu/eval/ground_truth.hpp"
@@ -178,6 +180,23 @@ TEST_F(SlamCli, UnequalLeftRightTimestampsSkipTheFrame) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("cam0 frame " + ts + " has no cam1 frame"), std::string::npos) << r.output;
   EXPECT_EQ(lines(out / "CameraTrajectory.txt").size(), 19u);
+}
+
+TEST_F(SlamCli, BlankFrameIsReportedLostAndANewMapStarts) {
+  const fs::path seq = copy_sequence("blank", 20);
+  for (const char* cam : {"cam0", "cam1"}) {
+    const auto csv = lines(seq / "mav0" / cam / "data.csv");
+    const std::string file = csv[11].substr(csv[11].find(',') + 1);  // frame 10
+    ASSERT_TRUE(cv::imwrite((seq / "mav0" / cam / "data" / file).string(), cv::Mat(480, 752, CV_8U, cv::Scalar(0))));
+  }
+  const fs::path out = root_ / "blank_out";
+  const Result r = slam(seq, out, "--sequential");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("tracking lost at frame 10"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("new map #2 initialized at frame 11"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 lost"), std::string::npos) << r.output;
+  EXPECT_EQ(lines(out / "CameraTrajectory.txt").size(), 19u);  // the lost frame has no pose
+  EXPECT_NE(read_file(out / "stats.json").find("\"state\": \"lost\""), std::string::npos);
 }
 
 TEST_F(SlamCli, CameraWithoutCalibrationIsAnError) {
