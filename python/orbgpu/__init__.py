@@ -14,11 +14,13 @@ from ._orbgpu import (  # noqa: F401  (the public API)
     Extractor,
     FrameAgreement,
     OctaveAgreement,
+    StereoCalibration,
     StereoFeatures,
     compare_features,
     cuda_available,
     format_dump,
     load_gray_image,
+    match_stereo,
     read_dump,
     scale_tables,
     write_dump,
@@ -26,9 +28,6 @@ from ._orbgpu import (  # noqa: F401  (the public API)
 from . import _orbgpu
 
 __version__ = "0.1.0"
-
-if hasattr(_orbgpu, "StereoCalibration"):
-    from ._orbgpu import StereoCalibration, match_stereo  # noqa: F401
 
 
 def parse_settings(settings):
@@ -63,8 +62,8 @@ def to_cv_keypoints(keypoints):
 
 
 __all__ = [
-    "KEYPOINT_DTYPE", "Extractor", "FrameAgreement", "OctaveAgreement", "StereoFeatures",
-    "compare_features", "cuda_available", "format_dump", "load_gray_image", "parse_settings",
-    "read_dump",
+    "KEYPOINT_DTYPE", "Extractor", "FrameAgreement", "OctaveAgreement", "StereoCalibration",
+    "StereoFeatures", "compare_features", "cuda_available", "format_dump", "load_gray_image",
+    "match_stereo", "parse_settings", "read_dump",
     "scale_tables", "to_cv_keypoints", "write_dump",
 ]

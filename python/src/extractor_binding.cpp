@@ -131,6 +131,7 @@ void bind_extractor(nb::module_& m) {
                ", min_fast=" + std::to_string(c.min_th_fast) + ", backend='" +
                to_string(e.extractor().backend()) + "')";
       });
+  bind_stereo_matching(m, extractor);
 }
 
 }  // namespace orbgpu::python

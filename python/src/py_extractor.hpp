@@ -41,4 +41,8 @@ struct PyStereoFeatures {
 // Both sides; u_right and depth empty (the calibrated extract_stereo fills them).
 PyStereoFeatures to_python(const StereoFeatures& features);
 
+// The stereo-matching part of the bindings (stereo_binding.cpp): StereoCalibration, the
+// calibrated Extractor.extract_stereo, Extractor.stereo_pyramid and match_stereo.
+void bind_stereo_matching(nanobind::module_& m, nanobind::class_<PyExtractor>& extractor);
+
 }  // namespace orbgpu::python

@@ -12,5 +12,6 @@ add_test(NAME PythonBindings
           -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSCRATCH=${ORBGPU_PYTHON_SCRATCH}
           -DEXTRACT=${ORBGPU_PYTHON_EXTRACT} -DIMAGE_DIR=${ORBGPU_TEST_IMAGE_DIR}
           -DGOLDEN_DIR=${PROJECT_BINARY_DIR}/tests/golden
+          -DGOLDEN_STEREO_DIR=${PROJECT_BINARY_DIR}/tests/golden-stereo
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_pytest.cmake)
 set_tests_properties(PythonBindings PROPERTIES TIMEOUT 1200 LABELS python)

@@ -4,6 +4,7 @@ Environment (set by the CTest test python/tests/CMakeLists.txt; tests that need 
   ORBGPU_EXTRACT         the orbgpu-extract tool of the same source tree
   ORBGPU_TEST_IMAGE_DIR  the opencv-doc sample images the golden dumps were made from
   ORBGPU_GOLDEN_DIR      the unpacked golden dumps of ORB-SLAM3 (tests/data/golden.tar.xz)
+  ORBGPU_GOLDEN_STEREO_DIR  its stereo-matching goldens (tests/data/golden-stereo.tar.xz)
 """
 import os
 import pathlib

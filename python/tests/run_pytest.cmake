@@ -1,5 +1,6 @@
 # pip-installs orbgpu from SOURCE_DIR into SCRATCH/site and runs pytest on its tests there.
-# Run with -DPYTHON= -DSOURCE_DIR= -DSCRATCH= [-DEXTRACT=] [-DIMAGE_DIR=] [-DGOLDEN_DIR=].
+# Run with -DPYTHON= -DSOURCE_DIR= -DSCRATCH= [-DEXTRACT=] [-DIMAGE_DIR=] [-DGOLDEN_DIR=]
+# [-DGOLDEN_STEREO_DIR=].
 cmake_minimum_required(VERSION 3.24)
 file(REMOVE_RECURSE ${SCRATCH}/site)
 file(MAKE_DIRECTORY ${SCRATCH})
@@ -20,6 +21,7 @@ endif()
 execute_process(
   COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${SCRATCH}/site PYTHONDONTWRITEBYTECODE=1
           ORBGPU_EXTRACT=${EXTRACT} ORBGPU_TEST_IMAGE_DIR=${IMAGE_DIR} ORBGPU_GOLDEN_DIR=${GOLDEN_DIR}
+          ORBGPU_GOLDEN_STEREO_DIR=${GOLDEN_STEREO_DIR}
           ${PYTHON} -m pytest -q -p no:cacheprovider --rootdir ${SOURCE_DIR}/python/tests
           ${SOURCE_DIR}/python/tests
   WORKING_DIRECTORY ${SCRATCH}

@@ -1,7 +1,10 @@
 """Extraction through the bindings: the call shape, results against the C++ tool's dumps and
 ORB-SLAM3's golden dumps (byte for byte), lapping, strides, pyramids and threads."""
 import subprocess
+import sys
 import threading
+import time
+import types
 
 import numpy as np
 import pytest
@@ -132,24 +135,26 @@ def test_stereo_pair_equals_two_extractions():
 
 
 def test_the_gil_is_released_during_extraction():
-    image = textured_image(seed=4, width=1280, height=960)
-    extractor = orbgpu.Extractor(nfeatures=3000)
+    image = textured_image(seed=4, width=1920, height=1080)
+    extractor = orbgpu.Extractor(nfeatures=4000)
     started = threading.Event()
+    times = {}
 
     def work():
         started.set()
-        for _ in range(4):
-            extractor.extract(image)
+        times["start"] = time.perf_counter()
+        extractor.extract(image)
+        times["end"] = time.perf_counter()
 
     worker = threading.Thread(target=work)
     worker.start()
     started.wait()
-    spins = 0
-    while worker.is_alive():
-        spins += 1
+    resumed = time.perf_counter()  # needs the GIL, which the worker holds unless it released it
     worker.join()
-    # With the GIL held for whole extractions this thread would barely run in between.
-    assert spins > 1000
+    duration = times["end"] - times["start"]
+    # Released: this thread resumes at once, and the extraction runs on for nearly all of its
+    # duration. Held: this thread resumes only near the end.
+    assert times["end"] - resumed > 0.5 * duration, (duration, times["end"] - resumed)
 
 
 def test_threads_share_one_extractor_safely():
@@ -185,3 +190,20 @@ def test_cv2_keypoints():
     assert len(cv_kps) == len(kps) and isinstance(cv_kps[0], cv2.KeyPoint)
     assert cv_kps[5].pt == (float(kps["x"][5]), float(kps["y"][5]))
     assert cv_kps[5].octave == kps["octave"][5] and cv_kps[5].class_id == -1
+
+
+def test_cv2_keypoints_conversion_with_a_stand_in(monkeypatch):
+    class KeyPoint:  # cv2.KeyPoint's positional constructor
+        def __init__(self, x, y, size, angle, response, octave, class_id):
+            self.pt, self.size, self.angle = (x, y), size, angle
+            self.response, self.octave, self.class_id = response, octave, class_id
+
+    monkeypatch.setitem(sys.modules, "cv2", types.SimpleNamespace(KeyPoint=KeyPoint))
+    kps, _ = orbgpu.Extractor().extract(block_image())
+    converted = orbgpu.to_cv_keypoints(kps)
+    assert [(k.pt, k.size, k.angle, k.response, k.octave) for k in converted] == [
+        ((float(k["x"]), float(k["y"])), float(k["size"]), float(k["angle"]),
+         float(k["response"]), int(k["octave"])) for k in kps]
+    monkeypatch.setitem(sys.modules, "cv2", None)  # not importable
+    with pytest.raises(ImportError, match="opencv-python"):
+        orbgpu.to_cv_keypoints(kps)
