@@ -1,6 +1,7 @@
 #include "orbgpu/slam/slam_system.hpp"
 
 #include <chrono>
+#include <ctime>
 
 #include "orbgpu/slam/local_bundle_adjustment.hpp"
 
@@ -9,6 +10,11 @@ namespace orbgpu::slam {
 namespace {
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
 }
 }  // namespace
 
@@ -84,6 +90,7 @@ FrameReport SlamSystem::process(std::int64_t timestamp_ns, StereoFeatures featur
     queued = static_cast<int>(queue_.size());
   }
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = thread_cpu_ms();
   TrackResult result;
   {
     std::lock_guard<std::mutex> lock(map_.mutex());
@@ -93,6 +100,7 @@ FrameReport SlamSystem::process(std::int64_t timestamp_ns, StereoFeatures featur
       records_.push_back({timestamp_ns, tracked.reference, tracked.T_cw * tracked.reference->T_cw.inverse()});
   }
   report.tracking_ms = ms_since(t0);
+  report.tracking_cpu_ms = thread_cpu_ms() - cpu0;
   report.state = result.state;
   report.tracked_points = result.inliers;
   report.keyframe = result.new_keyframe != nullptr;

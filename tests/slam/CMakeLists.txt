@@ -10,6 +10,7 @@ include(GoogleTest)
 add_executable(orbgpu_slam_tests
   test_keyframe_decision.cpp
   test_local_bundle_adjustment.cpp
+  test_map.cpp
   test_pose_optimizer.cpp
   test_search_by_projection.cpp
   test_triangulation.cpp)

@@ -84,6 +84,7 @@ RunSummary run_slam(const SlamOptions& options) {
     summary.lost += r.state == slam::TrackingState::Lost ? 1 : 0;
     summary.uninitialized += r.state == slam::TrackingState::NotInitialized ? 1 : 0;
     summary.mean_tracking_ms += r.tracking_ms;
+    summary.mean_tracking_cpu_ms += r.tracking_cpu_ms;
     summary.mean_features_ms += stats.features_ms;
     summary.mean_local_mapping_ms += r.local_mapping_ms;
     summary.frames.push_back(stats);
@@ -96,6 +97,7 @@ RunSummary run_slam(const SlamOptions& options) {
   if (loaded == 0 && n > 0) usage_error("no frame of " + options.sequence + " could be read");
   if (loaded > 0) {
     summary.mean_tracking_ms /= static_cast<double>(loaded);
+    summary.mean_tracking_cpu_ms /= static_cast<double>(loaded);
     summary.mean_features_ms /= static_cast<double>(loaded);
     summary.mean_local_mapping_ms /= static_cast<double>(loaded);
   }

@@ -32,6 +32,7 @@ void write_stats_json(const std::filesystem::path& file, const SlamOptions& opti
       o["new_map"] = f.report.new_map;
       o["features_ms"] = f.features_ms;  // extraction of both images and stereo matching
       o["tracking_ms"] = f.report.tracking_ms;
+      o["tracking_cpu_ms"] = f.report.tracking_cpu_ms;
       o["local_mapping_ms"] = f.report.local_mapping_ms;
       o["map_keyframes"] = f.report.map_keyframes;
       o["map_points"] = f.report.map_points;
@@ -51,6 +52,7 @@ void write_stats_json(const std::filesystem::path& file, const SlamOptions& opti
   s["mean_fps"] = summary.wall_s > 0 ? static_cast<double>(summary.frames.size()) / summary.wall_s : 0.0;
   s["mean_features_ms"] = summary.mean_features_ms;
   s["mean_tracking_ms"] = summary.mean_tracking_ms;
+  s["mean_tracking_cpu_ms"] = summary.mean_tracking_cpu_ms;
   s["mean_local_mapping_ms"] = summary.mean_local_mapping_ms;
   if (summary.ate_rmse_m) s["ate_rmse_m"] = *summary.ate_rmse_m;
   if (!summary.ate_note.empty()) s["ate_note"] = summary.ate_note;

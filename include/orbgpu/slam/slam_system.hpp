@@ -27,7 +27,8 @@ struct FrameReport {
   int stereo_points = 0;
   bool keyframe = false;
   bool new_map = false;            // a map was (re-)initialized at this frame
-  double tracking_ms = 0;
+  double tracking_ms = 0;          // wall clock
+  double tracking_cpu_ms = 0;      // CPU time of the tracking thread (robust to a loaded machine)
   double local_mapping_ms = 0;     // sequential mode only (0 in threaded mode)
   int map_keyframes = 0, map_points = 0;
 };
