@@ -96,7 +96,7 @@ class EurocStereo final : public StereoSequence {
       camera_.validate();
       return;
     }
-    rectify_ = true;
+    rectify_ = rectified_here_ = true;
     const cv::Mat K0 = (cv::Mat_<double>(3, 3) << c0.fx, 0, c0.cx, 0, c0.fy, c0.cy, 0, 0, 1);
     const cv::Mat K1 = (cv::Mat_<double>(3, 3) << c1.fx, 0, c1.cx, 0, c1.fy, c1.cy, 0, 0, 1);
     const cv::Mat D0(c0.distortion, true), D1(c1.distortion, true);

@@ -199,6 +199,38 @@ TEST_F(SlamCli, BlankFrameIsReportedLostAndANewMapStarts) {
   EXPECT_NE(read_file(out / "stats.json").find("\"state\": \"lost\""), std::string::npos);
 }
 
+TEST_F(SlamCli, UnrectifiedCalibrationIsRectifiedWithOpenCv) {
+  // A slight distortion in cam1's calibration makes the pair "not rectified": the reader then
+  // computes the rectification maps (an almost exact identity here) and tracking still works.
+  const fs::path seq = copy_sequence("distorted", 20);
+  const fs::path yaml = seq / "mav0" / "cam1" / "sensor.yaml";
+  std::string text = read_file(yaml);
+  const std::string from = "distortion_coefficients: [0, 0, 0, 0]";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "distortion_coefficients: [1e-7, 0, 0, 0]");
+  std::ofstream(yaml) << text;
+  const fs::path out = root_ / "distorted_out";
+  const Result r = slam(seq, out, "--sequential --gt");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("20 tracked"), std::string::npos) << r.output;
+  const std::string stats = read_file(out / "stats.json");
+  EXPECT_NE(stats.find("\"rectified_here\": true"), std::string::npos) << stats.substr(0, 600);
+  EXPECT_LT(ate_rmse(seq, out / "CameraTrajectory.txt"), 0.03);
+}
+
+TEST_F(SlamCli, SettingsFileSetsExtractorAndCloseDepth) {
+  const fs::path seq = copy_sequence("settings", 10);
+  const fs::path yaml = root_ / "orbslam3.yaml";
+  std::ofstream(yaml) << "%YAML:1.0\nORBextractor.nFeatures: 900\nStereo.ThDepth: 40.0\nCamera.fps: 20\n";
+  const fs::path out = root_ / "settings_out";
+  const Result r = slam(seq, out, "--sequential --settings '" + yaml.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string stats = read_file(out / "stats.json");
+  EXPECT_NE(stats.find("\"nfeatures\": 900"), std::string::npos) << stats.substr(0, 600);
+  EXPECT_NE(stats.find("\"th_depth_baselines\": 40.0"), std::string::npos) << stats.substr(0, 600);
+  EXPECT_EQ(slam(seq, root_ / "settings_bad", "--settings '" + (root_ / "none.yaml").string() + "'").status, 2);
+}
+
 TEST_F(SlamCli, CameraWithoutCalibrationIsAnError) {
   const fs::path seq = copy_sequence("uncalibrated", 3);
   fs::remove(seq / "mav0" / "cam1" / "sensor.yaml");

@@ -47,6 +47,8 @@ RunSummary run_slam(const SlamOptions& options) {
 
   RunSummary summary;
   summary.sequence_description = sequence->description();
+  summary.camera = context.camera;
+  summary.rectified_here = sequence->rectified_here();
   summary.warnings = sequence->warnings();
   for (const auto& w : summary.warnings) std::cerr << "orbgpu-slam: warning: " << w << '\n';
   std::size_t n = sequence->size();

@@ -19,6 +19,8 @@ struct FrameStats {
 
 struct RunSummary {
   std::string sequence_description;
+  slam::StereoCamera camera;     // after rectification
+  bool rectified_here = false;
   std::vector<FrameStats> frames;
   std::vector<std::string> warnings;
   std::size_t tracked = 0, lost = 0, skipped = 0, uninitialized = 0;

@@ -14,6 +14,14 @@ void write_stats_json(const std::filesystem::path& file, const SlamOptions& opti
   j["backend"] = to_string(options.backend);
   j["sequential"] = options.slam.sequential;
   j["warnings"] = summary.warnings;
+  j["settings"] = {{"nfeatures", options.extractor.nfeatures},
+                   {"scale_factor", options.extractor.scale_factor},
+                   {"nlevels", options.extractor.nlevels},
+                   {"ini_th_fast", options.extractor.ini_th_fast},
+                   {"min_th_fast", options.extractor.min_th_fast},
+                   {"th_depth_baselines", options.slam.th_depth_baselines}};
+  j["camera"] = {{"fx", summary.camera.fx}, {"fy", summary.camera.fy}, {"cx", summary.camera.cx},
+                 {"cy", summary.camera.cy}, {"bf", summary.camera.bf}, {"rectified_here", summary.rectified_here}};
   auto& frames = j["frames"];
   frames = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < summary.frames.size(); ++i) {

@@ -40,12 +40,15 @@ class StereoSequence {
   const std::vector<std::string>& warnings() const { return warnings_; }
   // Body <- rectified cam0 (EuRoC), identity for KITTI.
   const Rigid3& body_from_cam0() const { return body_from_cam0_; }
+  // Whether the images are rectified by this reader (EuRoC cameras that are not yet rectified).
+  bool rectified_here() const { return rectified_here_; }
 
  protected:
   StereoCamera camera_;
   double fps_ = 20;
   std::vector<std::string> warnings_;
   Rigid3 body_from_cam0_;
+  bool rectified_here_ = false;
 };
 
 }  // namespace orbgpu::slam
