@@ -1,5 +1,6 @@
 """Extraction through the bindings: the call shape, results against the C++ tool's dumps and
 ORB-SLAM3's golden dumps (byte for byte), lapping, strides, pyramids and threads."""
+import os
 import subprocess
 import sys
 import threading
@@ -71,14 +72,16 @@ def test_equals_tool_dump_byte_for_byte(tmp_path, extract_tool, backend):
 
 
 @pytest.mark.parametrize("name", ["box", "left01", "chicky_512"])
-def test_equals_orbslam3_golden(tmp_path, image_dir, golden_dir, extract_tool, name):
+def test_equals_orbslam3_golden(tmp_path, image_dir, golden_dir, name):
     path = next(p for p in (image_dir / f"{name}.{e}" for e in ("png", "jpg")) if p.exists())
     image = orbgpu.load_gray_image(str(path))
     extractor = orbgpu.Extractor(nfeatures=1200)
     kps, desc = extractor.extract(image, lapping=(0, 0))
     text = orbgpu.format_dump(kps, desc, (image.shape[1], image.shape[0]), extractor.mono_count)
     assert text == (golden_dir / "stereo" / f"{name}.tsv").read_text()
-    assert text == _tool_dump(extract_tool, path, tmp_path / "tool.tsv", "--lapping", "0", "0")
+    tool = os.environ.get("ORBGPU_EXTRACT")
+    if tool:  # and the C++ tool decodes the image file to the same result
+        assert text == _tool_dump(tool, path, tmp_path / "tool.tsv", "--lapping", "0", "0")
 
 
 def test_any_strides_give_the_same_result():
