@@ -1,10 +1,13 @@
 #include "orbgpu/dump.hpp"
 
+#include <charconv>
 #include <cinttypes>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
+#include <vector>
 
 namespace orbgpu {
 namespace {
@@ -24,6 +27,27 @@ int hex_digit(char c) {
   if (c >= 'a' && c <= 'f') return c - 'a' + 10;
   if (c >= 'A' && c <= 'F') return c - 'A' + 10;
   return -1;
+}
+
+// Reads "<key>=<int>" at the front of `text` (after spaces); false if absent or out of int's
+// range (sscanf's %d is undefined there).
+bool take_field(std::string_view& text, std::string_view key, int& value) {
+  while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
+  if (text.substr(0, key.size()) != key) return false;
+  text.remove_prefix(key.size());
+  const auto [end, status] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (status != std::errc() || end == text.data()) return false;
+  text.remove_prefix(static_cast<std::size_t>(end - text.data()));
+  return true;
+}
+
+// "# n=<n> monoIndex=<m> w=<cols> h=<rows>", anything after the last number ignored (as the
+// sscanf this replaces did).
+bool parse_header(std::string_view text, int& n, int& mono, cv::Size& size) {
+  if (text.substr(0, 1) != "#") return false;
+  text.remove_prefix(1);
+  return take_field(text, "n=", n) && take_field(text, "monoIndex=", mono) &&
+         take_field(text, "w=", size.width) && take_field(text, "h=", size.height);
 }
 
 }  // namespace
@@ -64,11 +88,10 @@ Dump parse_dump(std::istream& in, const std::string& name) {
   if (!std::getline(in, line)) fail(name, 1, "empty file, expected '# n=... monoIndex=...'");
   Dump d;
   int n = 0;
-  if (std::sscanf(line.c_str(), "# n=%d monoIndex=%d w=%d h=%d", &n, &d.features.mono_count,
-                  &d.image_size.width, &d.image_size.height) != 4 || n < 0)
+  if (!parse_header(line, n, d.features.mono_count, d.image_size) || n < 0)
     fail(name, 1, "bad header '" + line + "'");
-  d.features.keypoints.reserve(n);
-  d.features.descriptors = cv::Mat(n, 32, CV_8U);
+  // Storage grows with the lines actually read: a header's count alone allocates nothing.
+  std::vector<std::uint8_t> descriptor_bytes;
   for (int i = 0; i < n; ++i) {
     const int lineno = i + 2;
     if (!std::getline(in, line)) fail(name, lineno, "file ends after " + std::to_string(i) + " of " + std::to_string(n) + " keypoints");
@@ -81,14 +104,13 @@ Dump parse_dump(std::istream& in, const std::string& name) {
       fail(name, lineno, "malformed keypoint line");
     cv::KeyPoint k(x, y, size, angle, response, octave, -1);
     d.features.keypoints.push_back(k);
-    std::uint8_t* row = d.features.descriptors.ptr<std::uint8_t>(i);
     for (int b = 0; b < 32; ++b) {
       const int hi = hex_digit(hex[2 * b]), lo = hex_digit(hex[2 * b + 1]);
       if (hi < 0 || lo < 0) fail(name, lineno, "bad descriptor hex");
-      row[b] = static_cast<std::uint8_t>(hi * 16 + lo);
+      descriptor_bytes.push_back(static_cast<std::uint8_t>(hi * 16 + lo));
     }
   }
-  if (n == 0) d.features.descriptors.release();
+  if (n > 0) cv::Mat(n, 32, CV_8U, descriptor_bytes.data()).copyTo(d.features.descriptors);
   return d;
 }
 
