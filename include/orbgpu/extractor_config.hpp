@@ -20,8 +20,12 @@ struct ExtractorConfig {
   DescriptorRounding rounding = DescriptorRounding::Separate;
 
   // Throws std::invalid_argument naming the first bad setting: nfeatures in [1, 1000000],
-  // scale_factor finite and in (1, 16], nlevels in [1, 32], thresholds in [0, 255].
+  // scale_factor finite and in (1, 16], nlevels in [1, 32], thresholds in [0, 255], and the top
+  // level's scale, scale_factor^(nlevels - 1), at most kMaxLevelScale.
   void validate() const;
+
+  // The largest image side orbgpu accepts; a level scaled down further is empty for every image.
+  static constexpr float kMaxLevelScale = 32768.f;
 };
 
 // Reads the ORBextractor.* keys of an ORB-SLAM3 settings file (YAML, as cv::FileStorage reads
