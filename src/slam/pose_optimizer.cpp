@@ -1,5 +1,6 @@
 #include "orbgpu/slam/pose_optimizer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -29,6 +30,27 @@ double chi2(const Edge& e, const Rigid3& T) {
   return r[0] * r[0] + r[1] * r[1] + (stereo ? r[2] * r[2] : 0.0);
 }
 
+// The residual of one match against the pose (R0, t0) of the current round updated by `pose`;
+// an observation classified as outlier contributes a zero residual (and no Jacobian).
+struct RoundCost {
+  detail::Observation obs;
+  Eigen::Vector3d X;
+  const Rigid3* base;
+  const char* outlier;
+  bool stereo;
+  template <class T>
+  bool operator()(const T* pose, T* r) const {
+    if (*outlier) {
+      for (int k = 0; k < (stereo ? 3 : 2); ++k) r[k] = T(0.0);
+      return true;
+    }
+    const Eigen::Vector3d y = *base * X;
+    const T yy[3] = {T(y.x()), T(y.y()), T(y.z())};
+    detail::residuals(obs, yy, pose, r, stereo);
+    return true;
+  }
+};
+
 }  // namespace
 
 int optimize_pose(Frame& frame) {
@@ -54,6 +76,25 @@ int optimize_pose(Frame& frame) {
   }
   if (edges.size() < 3) return 0;
 
+  // One problem for the four rounds: each round re-linearizes around the pose so far (base),
+  // switches outliers off and, from the third round on, drops the Huber cost.
+  Rigid3 base = frame.T_cw;
+  double pose[6] = {0, 0, 0, 0, 0, 0};
+  std::vector<char> is_outlier(edges.size(), 0);
+  std::vector<ceres::LossFunctionWrapper*> losses;
+  ceres::Problem problem;
+  problem.AddParameterBlock(pose, 6);
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    const bool stereo = edges[e].obs.ur >= 0;
+    auto* loss = new ceres::LossFunctionWrapper(new ceres::HuberLoss(std::sqrt(stereo ? kChi2Stereo : kChi2Mono)),
+                                                ceres::TAKE_OWNERSHIP);
+    losses.push_back(loss);
+    auto* cost = new RoundCost{edges[e].obs, edges[e].X, &base, &is_outlier[e], stereo};
+    if (stereo)
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RoundCost, 3, 6>(cost), loss, pose);
+    else
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RoundCost, 2, 6>(cost), loss, pose);
+  }
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
   options.max_num_iterations = 10;
@@ -61,39 +102,23 @@ int optimize_pose(Frame& frame) {
   options.logging_type = ceres::SILENT;
   options.minimizer_progress_to_stdout = false;
 
-  std::vector<char> is_outlier(edges.size(), 0);
   int n_bad = 0;
   for (int round = 0; round < 4; ++round) {
-    double pose[6] = {0, 0, 0, 0, 0, 0};
-    ceres::Problem::Options popts;
-    ceres::Problem problem(popts);
-    problem.AddParameterBlock(pose, 6);
-    int active = 0;
-    for (std::size_t e = 0; e < edges.size(); ++e) {
-      if (is_outlier[e]) continue;
-      const Eigen::Vector3d y = frame.T_cw * edges[e].X;
-      const bool stereo = edges[e].obs.ur >= 0;
-      ceres::LossFunction* loss =
-          round < 2 ? new ceres::HuberLoss(std::sqrt(stereo ? kChi2Stereo : kChi2Mono)) : nullptr;
-      detail::PoseOnlyCost cost{edges[e].obs, {y.x(), y.y(), y.z()}, stereo};
-      if (stereo)
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<detail::PoseOnlyCost, 3, 6>(new detail::PoseOnlyCost(cost)), loss, pose);
-      else
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<detail::PoseOnlyCost, 2, 6>(new detail::PoseOnlyCost(cost)), loss, pose);
-      ++active;
-    }
-    if (active < 10) break;
+    if (static_cast<int>(edges.size()) - n_bad < 10) break;
+    if (round == 2)
+      for (auto* loss : losses) loss->Reset(nullptr, ceres::TAKE_OWNERSHIP);
+    std::fill(pose, pose + 6, 0.0);
     ceres::Solver::Summary summary;
     ceres::Solve(options, &problem, &summary);
-    frame.T_cw = apply_left_update(frame.T_cw, {pose[0], pose[1], pose[2]}, {pose[3], pose[4], pose[5]});
+    base = apply_left_update(base, {pose[0], pose[1], pose[2]}, {pose[3], pose[4], pose[5]});
     n_bad = 0;
     for (std::size_t e = 0; e < edges.size(); ++e) {
-      const double c = chi2(edges[e], frame.T_cw);
-      const bool bad = c > (edges[e].obs.ur >= 0 ? kChi2Stereo : kChi2Mono);
+      const bool bad = chi2(edges[e], base) > (edges[e].obs.ur >= 0 ? kChi2Stereo : kChi2Mono);
       is_outlier[e] = bad ? 1 : 0;
       n_bad += bad ? 1 : 0;
     }
   }
+  frame.T_cw = base;
   for (std::size_t e = 0; e < edges.size(); ++e) frame.outlier[static_cast<std::size_t>(edges[e].index)] = is_outlier[e];
   return static_cast<int>(edges.size()) - n_bad;
 }
