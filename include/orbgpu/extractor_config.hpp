@@ -5,7 +5,7 @@
 
 namespace orbgpu {
 
-// How the ORB-SLAM3 build you compare against rounds the rotated BRIEF offsets (spec 3.9).
+// How the ORB-SLAM3 build you compare against rounds the rotated BRIEF offsets (algorithm 3.9).
 enum class DescriptorRounding {
   Separate,  // built with -ffp-contract=off or without FMA (the golden dumps; the default)
   Fused,     // the default CMake Release build, -O3 -march=native on an FMA-capable CPU
