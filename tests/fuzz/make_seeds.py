@@ -1,0 +1,193 @@
+#!/usr/bin/env python3
+"""Writes the seed inputs of tests/fuzz/corpus/<harness>/seed_*; libFuzzer adds what it finds
+to its own working corpus (scripts/fuzz.sh), and inputs of fixed findings are committed next to
+the seeds as finding_*. Run from anywhere: python3 tests/fuzz/make_seeds.py"""
+import os
+import random
+import struct
+import tarfile
+import zlib
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+CORPUS = os.path.join(HERE, "corpus")
+
+
+def put(harness, name, data):
+    folder = os.path.join(CORPUS, harness)
+    os.makedirs(folder, exist_ok=True)
+    with open(os.path.join(folder, "seed_" + name), "wb") as f:
+        f.write(data if isinstance(data, bytes) else data.encode())
+
+
+def textured(w, h, seed):
+    """Blocks, edges and noise: enough corners for FAST on a small image."""
+    rng = random.Random(seed)
+    rects = [(rng.randrange(w), rng.randrange(h), rng.randrange(4, 30), rng.randrange(4, 30),
+              rng.randrange(256)) for _ in range(25)]
+    out = bytearray()
+    for y in range(h):
+        for x in range(w):
+            v = 128
+            for rx, ry, rw, rh, c in rects:
+                if rx <= x < rx + rw and ry <= y < ry + rh:
+                    v = c
+            out.append((v + rng.randrange(-6, 7)) & 0xFF)
+    return bytes(out)
+
+
+def pgm(w, h, pixels, comment=None):
+    header = b"P5\n" + (b"# " + comment + b"\n" if comment else b"")
+    return header + b"%d %d\n255\n" % (w, h) + pixels
+
+
+def png(w, h, pixels):
+    def chunk(kind, body):
+        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
+    rows = b"".join(b"\0" + pixels[y * w:(y + 1) * w] for y in range(h))
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 0, 0, 0, 0)) +
+            chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
+
+
+def seeds_images():
+    small = textured(8, 6, 1)
+    put("pgm_reader", "small", pgm(8, 6, small))
+    put("pgm_reader", "comment", pgm(8, 6, small, b"made by make_seeds.py"))
+    put("pgm_reader", "67x67", pgm(67, 67, textured(67, 67, 2)))
+    put("pgm_reader", "truncated", pgm(8, 6, small[:20]))
+    put("pgm_reader", "ascii_p2", b"P2\n2 2\n255\n0 1 2 3\n")
+    put("pgm_reader", "maxval15", b"P5 2 2 15 \x00\x01\x02\x03")
+    # image_loader: first byte picks the extension (0 .pgm, 2 .png, 3 .jpg, 5 none).
+    put("image_loader", "pgm", b"\x00" + pgm(8, 6, small))
+    put("image_loader", "pgm_upper", b"\x01" + pgm(8, 6, small))
+    put("image_loader", "png", b"\x02" + png(8, 6, small))
+    put("image_loader", "png_as_pgm", b"\x00" + png(8, 6, small))
+    put("image_loader", "pgm_as_png", b"\x02" + pgm(8, 6, small))
+    put("image_loader", "no_extension", b"\x05" + pgm(8, 6, small))
+
+
+def seeds_csv():
+    cam = ("#timestamp [ns],filename\n1403636579763555584,1403636579763555584.png\n"
+           "1403636579813555456,1403636579813555456.png\n1403636579863555584,1403636579863555584.png\n")
+    imu = ("#timestamp [ns],w_RS_S_x [rad s^-1],w_RS_S_y [rad s^-1],w_RS_S_z [rad s^-1],"
+           "a_RS_S_x [m s^-2],a_RS_S_y [m s^-2],a_RS_S_z [m s^-2]\n"
+           "1403636579758555392,-0.099134701513277898,0.14730578886832138,0.02722713633111154,"
+           "8.1476917083333333,-0.37592158333333331,-2.4026292499999999\n"
+           "1403636579763555584,-0.099134701513277898,0.14032447186034408,0.029321531433504733,"
+           "8.033280791666666,-0.40861041666666664,-2.4026292499999999\n")
+    gt = ("#timestamp, p_RS_R_x [m], p_RS_R_y [m], p_RS_R_z [m], q_RS_w [], q_RS_x [], q_RS_y [], "
+          "q_RS_z [], v_RS_R_x [m s^-1], v_RS_R_y [m s^-1], v_RS_R_z [m s^-1], b_w_RS_S_x [rad s^-1], "
+          "b_w_RS_S_y [rad s^-1], b_w_RS_S_z [rad s^-1], b_a_RS_S_x [m s^-2], b_a_RS_S_y [m s^-2], "
+          "b_a_RS_S_z [m s^-2]\n"
+          "1403636580838555648,4.688319,-1.786938,0.783338,0.534108,-0.153029,-0.827383,-0.082152,"
+          "-0.027876,0.033207,0.800006,-0.003172,0.021267,0.078502,-0.025266,0.136696,0.075593\n"
+          "1403636580843555328,4.688177,-1.786770,0.787350,0.534640,-0.152990,-0.826976,-0.082863,"
+          "-0.029272,0.033992,0.804588,-0.003172,0.021267,0.078502,-0.025266,0.136696,0.075593\n")
+    put("euroc_csv", "camera", "\x00" + cam)
+    put("euroc_csv", "imu", "\x01" + imu)
+    put("euroc_csv", "ground_truth", "\x02" + gt)
+    put("euroc_csv", "camera_crlf_spaces", "\x00" + cam.replace(",", " , ").replace("\n", "\r\n"))
+    right = cam.replace("555584", "555590")
+    # mode 3: 8 bytes of tolerance, a flag byte, cam0 list, NUL, cam1 list.
+    put("euroc_csv", "stereo", b"\x03" + struct.pack(">q", 20) + b"\x01" + cam.encode() + b"\0" +
+        right.encode())
+    put("euroc_csv", "mono_sequence", b"\x03" + struct.pack(">q", 0) + b"\x00" + cam.encode())
+
+
+def seeds_yaml():
+    camera = ("# General sensor definitions.\nsensor_type: camera\ncomment: VI-Sensor cam0 (MT9M034)\n\n"
+              "T_BS:\n  cols: 4\n  rows: 4\n"
+              "  data: [0.0148655429818, -0.999880929698, 0.00414029679422, -0.0216401454975,\n"
+              "         0.999557249008, 0.0149672133247, 0.025715529948, -0.064676986768,\n"
+              "        -0.0257744366974, 0.00375618835797, 0.999660727178, 0.00981073058949,\n"
+              "         0.0, 0.0, 0.0, 1.0]\n\n"
+              "rate_hz: 20\nresolution: [752, 480]\ncamera_model: pinhole\n"
+              "intrinsics: [458.654, 457.296, 367.215, 248.375] #fu, fv, cu, cv\n"
+              "distortion_model: radial-tangential\n"
+              "distortion_coefficients: [-0.28340811, 0.07395907, 0.00019359, 1.76187114e-05]\n")
+    opencv = ("%YAML:1.0\n---\nT_BS: !!opencv-matrix\n   rows: 4\n   cols: 4\n   dt: d\n"
+              "   data: [ 1., 0., 0., 0.5, 0., 1., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1. ]\n"
+              "rate_hz: 30\nresolution: [ 640, 480 ]\nintrinsics: [ 500., 501., 320., 240. ]\n")
+    imu = ("#Default imu sensor yaml file\nsensor_type: imu\ncomment: VI-Sensor IMU (ADIS16448)\n\n"
+           "T_BS:\n  cols: 4\n  rows: 4\n  data: [1.0, 0.0, 0.0, 0.0,\n         0.0, 1.0, 0.0, 0.0,\n"
+           "         0.0, 0.0, 1.0, 0.0,\n         0.0, 0.0, 0.0, 1.0]\nrate_hz: 200\n\n"
+           "gyroscope_noise_density: 1.6968e-04\ngyroscope_random_walk: 1.9393e-05\n"
+           "accelerometer_noise_density: 2.0000e-3\naccelerometer_random_walk: 3.0000e-3\n")
+    put("sensor_yaml", "camera", "\x00" + camera)
+    put("sensor_yaml", "camera_opencv", "\x00" + opencv)
+    put("sensor_yaml", "imu", "\x01" + imu)
+
+
+def seeds_settings():
+    full = ("%YAML:1.0\n\nCamera.type: \"PinHole\"\nCamera1.fx: 458.654\nCamera.width: 752\n"
+            "Camera.height: 480\nCamera.fps: 20\n\n"
+            "ORBextractor.nFeatures: 1000\nORBextractor.scaleFactor: 1.2\nORBextractor.nLevels: 8\n"
+            "ORBextractor.iniThFAST: 20\nORBextractor.minThFAST: 7\n")
+    put("orbslam3_settings", "euroc", full)
+    put("orbslam3_settings", "partial", "%YAML:1.0\nORBextractor.nFeatures: 1200\nCamera.fps: 20\n")
+    put("orbslam3_settings", "kitti", full.replace("1000", "2000").replace("iniThFAST: 20",
+                                                                           "iniThFAST: 12"))
+    put("orbslam3_settings", "string_value", "%YAML:1.0\nORBextractor.nLevels: \"eight\"\n")
+    put("orbslam3_settings", "matrix", "%YAML:1.0\nTbc: !!opencv-matrix\n   rows: 2\n   cols: 2\n"
+        "   dt: f\n   data: [1., 0., 0., 1.]\nORBextractor.scaleFactor: 2.0\n")
+
+
+def seeds_dump():
+    archive = os.path.join(HERE, "..", "data", "golden.tar.xz")
+    with tarfile.open(archive) as tar:
+        text = tar.extractfile("default/tmpl.tsv").read().decode()
+    lines = text.splitlines()
+    body = lines[1:6]
+    put("golden_dump", "five_keypoints", "# n=5 monoIndex=3 w=100 h=130\n" + "\n".join(body) + "\n")
+    put("golden_dump", "empty", "# n=0 monoIndex=0 w=67 h=67\n")
+    put("golden_dump", "short", "# n=3 monoIndex=3 w=100 h=130\n" + "\n".join(body[:2]) + "\n")
+
+
+def seeds_extractor():
+    def header(w, h, nfeatures, nlevels, scale_byte, ini, mini, flags, lap_begin, lap_end):
+        return bytes([w - 67, h - 67]) + struct.pack("<H", nfeatures - 1) + bytes(
+            [nlevels - 1, scale_byte, ini, mini, flags]) + struct.pack("<HH", lap_begin + 20,
+                                                                        lap_end + 20)
+    # scale byte 25 -> 1 + 26/128 = 1.203; 0xff -> 16
+    put("extractor_agreement", "default_like",
+        header(160, 120, 1200, 8, 25, 20, 7, 0, 0, 1000 % 200) + textured(160, 120, 3))
+    put("extractor_agreement", "min_size_many_levels",
+        header(67, 67, 500, 32, 25, 20, 7, 0, 0, 0) + textured(67, 67, 4))
+    put("extractor_agreement", "big_scale_roi_fused",
+        header(226, 200, 3000, 4, 0xff, 12, 5, 3, 40, 120) + textured(226, 200, 5))
+    put("extractor_agreement", "flat", header(100, 90, 100, 4, 50, 0, 0, 0, 0, 0))
+    put("extractor_agreement", "noise_low_threshold",
+        header(130, 70, 2500, 5, 10, 1, 0, 1, 10, 60) + bytes(random.Random(6).randrange(256)
+                                                               for _ in range(130 * 70)))
+
+
+def seeds_trajectory():
+    tum = ("# timestamp tx ty tz qx qy qz qw\n"
+           "1403636580.838555648 4.688319 -1.786938 0.783338 -0.153029 -0.827383 -0.082152 0.534108\n"
+           "1403636580.888555648 4.688177 -1.786770 0.787350 -0.152990 -0.826976 -0.082863 0.534640\n"
+           "1403636580.938555648 4.687901 -1.786560 0.791360 -0.152793 -0.826541 -0.083569 0.535245\n")
+    tum_ns = ("1403636580838555648 4.688319 -1.786938 0.783338 -0.153029 -0.827383 -0.082152 0.534108\n"
+              "1403636580888555648 4.688177 -1.786770 0.787350 -0.152990 -0.826976 -0.082863 0.534640\n")
+    kitti = ("1.000000e+00 0.000000e+00 0.000000e+00 0.000000e+00 0.000000e+00 1.000000e+00 "
+             "0.000000e+00 0.000000e+00 0.000000e+00 0.000000e+00 1.000000e+00 0.000000e+00\n"
+             "9.999978e-01 5.272628e-04 -2.066935e-03 -4.690294e-02 -5.296506e-04 9.999992e-01 "
+             "-1.154865e-03 -2.839928e-02 2.066324e-03 1.155958e-03 9.999971e-01 8.586941e-01\n")
+    euroc = ("#timestamp, p_RS_R_x [m], p_RS_R_y [m], p_RS_R_z [m], q_RS_w [], q_RS_x [], q_RS_y [], "
+             "q_RS_z []\n1403636580838555648,4.688319,-1.786938,0.783338,0.534108,-0.153029,-0.827383,"
+             "-0.082152\n1403636580843555328,4.688177,-1.786770,0.787350,0.534640,-0.152990,-0.826976,"
+             "-0.082863\n")
+    put("trajectory_file", "tum_detect", "\x00" + tum)
+    put("trajectory_file", "tum_nanoseconds", "\x01" + tum_ns)
+    put("trajectory_file", "kitti", "\x02" + kitti)
+    put("trajectory_file", "euroc_csv", "\x03" + euroc)
+    put("trajectory_file", "ground_truth_file", "\x04" + euroc)
+    put("trajectory_file", "kitti_detect", "\x00" + kitti)
+
+
+if __name__ == "__main__":
+    seeds_images()
+    seeds_csv()
+    seeds_yaml()
+    seeds_settings()
+    seeds_dump()
+    seeds_extractor()
+    seeds_trajectory()

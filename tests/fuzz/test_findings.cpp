@@ -1,0 +1,110 @@
+// Regression tests of what fuzzing and the sanitizer builds found (tests/fuzz/README.md lists
+// each finding, its input under corpus/<harness>/finding_* and the fix).
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "orbgpu/dump.hpp"
+#include "orbgpu/extractor.hpp"
+#include "orbgpu/extractor_config.hpp"
+#include "orbgpu/scale_tables.hpp"
+#include "fuzz_support.hpp"
+
+namespace orbgpu::fuzz {
+namespace {
+
+template <typename Exception, typename F>
+std::string message_of(F&& f) {
+  try {
+    f();
+  } catch (const Exception& e) {
+    return e.what();
+  }
+  return "<nothing thrown>";
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// golden_dump finding_header_count_allocates: parse_dump reserved storage for the header's
+// keypoint count before reading a line, so "# n=2000000000 ..." asked for 64 GB; a count beyond
+// int was read by sscanf's %d (undefined behaviour).
+TEST(DumpFindings, HeaderCountAllocatesNothingBeforeItsLinesExist) {
+  std::istringstream in("# n=2000000000 monoIndex=3 w=100 h=130\n");
+  const std::string message = message_of<std::runtime_error>([&] { parse_dump(in, "big.tsv"); });
+  EXPECT_TRUE(contains(message, "big.tsv:2: file ends after 0 of 2000000000 keypoints")) << message;
+}
+
+TEST(DumpFindings, HeaderNumbersBeyondIntAreRejected) {
+  for (const char* header : {"# n=22222222222222222220 monoIndex=3 w=100 h=130",
+                             "# n=5 monoIndex=99999999999 w=100 h=130",
+                             "# n=5 monoIndex=3 w=100 h=-99999999999", "# n=5 monoIndex=3 w=100"}) {
+    std::istringstream in(std::string(header) + "\n");
+    const std::string message = message_of<std::runtime_error>([&] { parse_dump(in, "h.tsv"); });
+    EXPECT_TRUE(contains(message, "h.tsv:1: bad header")) << header << ": " << message;
+  }
+}
+
+TEST(DumpFindings, WellFormedHeadersStillParse) {
+  std::istringstream in("# n=0 monoIndex=0 w=640 h=480\n");
+  const Dump dump = parse_dump(in, "empty.tsv");
+  EXPECT_TRUE(dump.features.keypoints.empty());
+  EXPECT_TRUE(dump.features.descriptors.empty());
+  EXPECT_EQ(dump.image_size, cv::Size(640, 480));
+}
+
+// extractor_agreement finding_patch_size_overflow: scale_factor 16 with 12 levels passed
+// validate(), and ScaleTables computed the patch size int(31 * 16^11), a float-to-int overflow
+// (undefined behaviour; ORB-SLAM3 has the same expression). validate() now bounds the top
+// level's scale by the largest image side.
+TEST(ConfigFindings, TopLevelScaleIsBoundedByTheLargestImageSide) {
+  ExtractorConfig config;
+  config.scale_factor = 16.f;
+  config.nlevels = 12;
+  const std::string message = message_of<std::invalid_argument>([&] { config.validate(); });
+  EXPECT_TRUE(contains(message, "scale_factor^(nlevels - 1) must be at most 32768")) << message;
+  EXPECT_THROW(Extractor(config, Backend::Reference), std::invalid_argument);
+  EXPECT_THROW(ScaleTables::compute(config), std::invalid_argument);
+
+  config.scale_factor = 2.f;
+  config.nlevels = 17;  // 2^16
+  EXPECT_THROW(config.validate(), std::invalid_argument);
+  config.nlevels = 16;  // 2^15 = 32768: the largest accepted
+  EXPECT_NO_THROW(config.validate());
+  const ScaleTables tables = ScaleTables::compute(config);
+  EXPECT_EQ(tables.scale_factors.back(), 32768.f);
+  EXPECT_EQ(tables.patch_sizes.back(), 31 * 32768);
+}
+
+// The settings loader converted any number to int; 1e20 or .nan is undefined behaviour there.
+TEST(ConfigFindings, SettingsNumbersBeyondIntAreRejected) {
+  for (const char* value : {"1e20", "-1e20", ".nan", ".inf", "3e9"}) {
+    const std::filesystem::path file = ScratchDir::write(
+        "settings.yaml", std::string("%YAML:1.0\nORBextractor.nFeatures: ") + value + "\n");
+    const std::string message =
+        message_of<std::invalid_argument>([&] { load_orbslam3_settings(file.string()); });
+    EXPECT_TRUE(contains(message, "ORBextractor.nFeatures is out of range")) << value << ": "
+                                                                             << message;
+  }
+  const std::filesystem::path file =
+      ScratchDir::write("settings.yaml", "%YAML:1.0\nORBextractor.nFeatures: 2000.9\n");
+  EXPECT_EQ(load_orbslam3_settings(file.string()).nfeatures, 2000);  // truncated, as before
+}
+
+// orbslam3_settings finding_features_per_level_exceed (a wrong harness invariant, not a library
+// bug): with scaleFactor 6 the rounded shares of the levels before the last can add up to more
+// than nfeatures (here 1201 of 1200), and ORB-SLAM3 gives the last level max(1200 - 1201, 0) = 0.
+// orbgpu keeps that split bit for bit. (The input itself, 8 levels of factor 6, is now refused by
+// validate(): 6^7 is beyond kMaxLevelScale.)
+TEST(ConfigFindings, FeaturesPerLevelMayExceedNfeaturesAsInOrbSlam3) {
+  ExtractorConfig config;
+  config.scale_factor = 6.f;
+  config.nlevels = 6;
+  const ScaleTables tables = ScaleTables::compute(config);
+  EXPECT_EQ(tables.features_per_level, (std::vector<int>{1000, 167, 28, 5, 1, 0}));
+}
+
+}  // namespace
+}  // namespace orbgpu::fuzz
