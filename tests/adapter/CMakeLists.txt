@@ -13,6 +13,7 @@ add_executable(orbgpu_orbslam3_tests
   test_interface.cpp
   test_mono_golden.cpp
   test_pyramid.cpp
+  test_small_frames.cpp
   test_stereo_golden.cpp)
 target_include_directories(orbgpu_orbslam3_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orbgpu_orbslam3_tests PRIVATE orbgpu_orbslam3_frame_like orbgpu_orbslam3
@@ -27,6 +28,7 @@ add_executable(orbgpu_orbslam3_device_tests EXCLUDE_FROM_ALL
   test_interface.cpp
   test_mono_golden.cpp
   test_pyramid.cpp
+  test_small_frames.cpp
   test_stereo_golden.cpp)
 target_include_directories(orbgpu_orbslam3_device_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orbgpu_orbslam3_device_tests PRIVATE orbgpu_orbslam3_frame_like

@@ -57,6 +57,8 @@ class ORBextractor {
   // Extracts from an 8-bit single-channel image; the mask is ignored, as in ORB-SLAM3.
   // Keypoints with vLappingArea[0] <= x <= vLappingArea[1] go last, in reverse order; the
   // return value is the number of the others. An empty image returns -1 and changes nothing.
+  // An 8-bit image smaller than 67x67 (no full FAST cell fits) returns 0 with no keypoints,
+  // released descriptors and empty pyramid levels, as ORB-SLAM3 returns no keypoints there.
   int operator()(cv::InputArray _image, cv::InputArray _mask,
                  std::vector<cv::KeyPoint>& _keypoints, cv::OutputArray _descriptors,
                  std::vector<int>& vLappingArea);

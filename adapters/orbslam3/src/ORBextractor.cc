@@ -11,6 +11,9 @@
 namespace ORB_SLAM3 {
 namespace {
 
+// The smallest side orbgpu extracts from: a 16-pixel border around one 35-pixel FAST cell.
+constexpr int kMinImageSide = 2 * 16 + 35;
+
 ORBextractorBackend from_orbgpu(orbgpu::Backend backend) {
   switch (backend) {
     case orbgpu::Backend::Portable: return ORBextractorBackend::Portable;
@@ -76,8 +79,17 @@ int ORBextractor::operator()(cv::InputArray _image, cv::InputArray /*_mask*/,
   if (vLappingArea.size() < 2)
     throw std::invalid_argument("orbgpu: vLappingArea needs two entries, {begin, end}");
 
-  orbgpu::Features features =
-      mpExtractor->extract(_image.getMat(), {vLappingArea[0], vLappingArea[1]});
+  const cv::Mat image = _image.getMat();
+  if (image.type() == CV_8UC1 && image.dims == 2 &&
+      (image.cols < kMinImageSide || image.rows < kMinImageSide)) {
+    // ORB-SLAM3 finds no keypoints in a frame this small (its cell grid is empty, reached
+    // through a division by zero); a robot must not stop on such a frame, so neither do we.
+    _keypoints.clear();
+    _descriptors.release();
+    for (cv::Mat& level : mvImagePyramid) level.release();
+    return 0;
+  }
+  orbgpu::Features features = mpExtractor->extract(image, {vLappingArea[0], vLappingArea[1]});
   mvImagePyramid = mpExtractor->pyramid();
   // As ORB-SLAM3: no keypoints releases the descriptors, otherwise they are written into
   // the caller's matrix (reusing its buffer when the size and type already fit).
