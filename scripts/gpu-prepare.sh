@@ -5,7 +5,7 @@
 #   .devdata/   the opencv-doc images and a short generated stereo EuRoC sequence, as PGM
 # Needs a normal build in build/ first (scripts/test.sh), for orbgpu_pack_pgm and orbgpu-synth.
 #   usage: bash scripts/gpu-prepare.sh
-#   then carry .device, .devdata/images.tar.xz, .devdata/euroc.tar.xz, .devdata/stereo.tar.xz
+#   then carry .devdata/{device,images,euroc,stereo}.tar.xz; gpu-run.sh unpacks the bundle
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bundle=${ORBGPU_DEVICE_BUNDLE:-scripts/device-bundle}
@@ -44,4 +44,6 @@ if [[ ! -f .devdata/euroc.tar.xz ]]; then
   rm -rf "$scratch"
   tar cJf .devdata/euroc.tar.xz -C .devdata euroc
 fi
-du -shc .device .devdata/images.tar.xz .devdata/euroc.tar.xz .devdata/stereo.tar.xz
+# The bundle travels compressed (the device call carries at most 64 MiB with the working tree).
+tar cJf .devdata/device.tar.xz .device
+du -shc .devdata/device.tar.xz .devdata/images.tar.xz .devdata/euroc.tar.xz .devdata/stereo.tar.xz

@@ -33,6 +33,9 @@ class CudaExtractor::Impl {
                       std::to_string(count) + " present)");
     ORBGPU_CUDA_CHECK(cudaSetDevice(device_));
     stream_ = std::make_unique<cuda::Stream>();
+    side_stream_ = std::make_unique<cuda::Stream>();
+    blur_ready_ = std::make_unique<cuda::Event>();
+    blur_done_ = std::make_unique<cuda::Event>();
     cuda::upload_brief_pattern();
   }
 
@@ -311,17 +314,29 @@ class CudaExtractor::Impl {
   }
 
   // `mark` is called after each stage with its name (stage profiling records an event there).
+  // With `fork` the blur runs on a side stream beside FAST and the quadtree (it needs only the
+  // pyramid); stage profiling runs every stage in line to time each one.
   template <class Mark>
-  void enqueue_pipeline(cudaStream_t s, Mark mark) const {
+  void enqueue_pipeline(cudaStream_t s, Mark mark, bool fork) const {
     const cuda::DeviceFrame f = device_frame();
     for (int l = 1; l < plan_.nlevels; ++l) cuda::launch_resize_level(f, plan_, l, s);
     mark("pyramid");
+    if (fork) {
+      ORBGPU_CUDA_CHECK(cudaEventRecord(blur_ready_->get(), s));
+      ORBGPU_CUDA_CHECK(cudaStreamWaitEvent(side_stream_->get(), blur_ready_->get(), 0));
+      cuda::launch_blur(f, plan_, side_stream_->get());
+      ORBGPU_CUDA_CHECK(cudaEventRecord(blur_done_->get(), side_stream_->get()));
+    }
     cuda::launch_fast_scores(f, plan_, s);
     cuda::launch_fast_cells(f, plan_, s);
     mark("fast");
     cuda::launch_octree(f, plan_, parallel_octree_, s);
     mark("octree");
-    cuda::launch_blur(f, plan_, s);
+    if (fork) {
+      ORBGPU_CUDA_CHECK(cudaStreamWaitEvent(s, blur_done_->get(), 0));
+    } else {
+      cuda::launch_blur(f, plan_, s);
+    }
     mark("blur");
     cuda::launch_output_slots(f, plan_, s);
     mark("assembly");
@@ -352,7 +367,7 @@ class CudaExtractor::Impl {
     ORBGPU_CUDA_CHECK(cudaMemcpyAsync(image_arena_.get(), staging_.get(), plan_.input_bytes,
                                       cudaMemcpyHostToDevice, stream()));
     record("upload");
-    enqueue_pipeline(stream(), record);
+    enqueue_pipeline(stream(), record, false);
     ORBGPU_CUDA_CHECK(cudaStreamSynchronize(stream()));
     std::vector<std::pair<std::string, float>> out;
     for (size_t i = 1; i < events.size(); ++i) {
@@ -370,7 +385,7 @@ class CudaExtractor::Impl {
     graph_.reset();
     ORBGPU_CUDA_CHECK(cudaStreamBeginCapture(stream(), cudaStreamCaptureModeThreadLocal));
     try {
-      enqueue_pipeline(stream(), [](const char*) {});
+      enqueue_pipeline(stream(), [](const char*) {}, true);
     } catch (...) {
       cudaGraph_t g = nullptr;
       cudaStreamEndCapture(stream(), &g);
@@ -408,6 +423,8 @@ class CudaExtractor::Impl {
   ScaleTables scales_;
   int device_;
   std::unique_ptr<cuda::Stream> stream_;
+  std::unique_ptr<cuda::Stream> side_stream_;  // joins stream_'s graph capture for the blur
+  std::unique_ptr<cuda::Event> blur_ready_, blur_done_;
   cuda::FramePlan plan_;
   bool have_plan_ = false;
   Pending pending_ = Pending::None;

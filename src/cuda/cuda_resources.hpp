@@ -82,6 +82,21 @@ class Stream {
   cudaStream_t s_ = nullptr;
 };
 
+// An event for ordering work between streams (no timing).
+class Event {
+ public:
+  Event() { ORBGPU_CUDA_CHECK(cudaEventCreateWithFlags(&e_, cudaEventDisableTiming)); }
+  ~Event() {
+    if (e_) cudaEventDestroy(e_);
+  }
+  Event(const Event&) = delete;
+  Event& operator=(const Event&) = delete;
+  cudaEvent_t get() const { return e_; }
+
+ private:
+  cudaEvent_t e_ = nullptr;
+};
+
 class GraphExec {
  public:
   GraphExec() = default;

@@ -4,6 +4,7 @@
 
 #include "cuda_check.hpp"
 #include "device_frame.hpp"
+#include "block_sort.cuh"
 #include "orbgpu/arith/octree_parallel.hpp"
 
 namespace orbgpu::cuda {
@@ -85,7 +86,6 @@ __global__ void octree_kernel(DeviceFrame f) {
 
 constexpr int kPassThreads = 1024;
 using PassScan = cub::BlockScan<int, kPassThreads>;
-
 // Exclusive prefix sum of value(i) over i < count, calling emit(i, offset) for each i; returns
 // the total to every thread.
 template <class Value, class Emit>
@@ -164,7 +164,8 @@ __global__ void __launch_bounds__(kPassThreads) octree_passes_kernel(DeviceFrame
     } else {
       for (int j = tid; j < n_expand; j += kPassThreads) pending[j] = expand[j];
       __syncthreads();
-      if (tid == 0) arith::libstdcxx_sort(pending, n_expand, arith::octree_detail::ExpansionLess{});
+      // child_position and expand are rewritten later in this pass: free as sort scratch.
+      block_libstdcxx_sort(pending, n_expand, child_position, expand, arith::octree_detail::ExpansionLess{});
       n_split = n_expand;
     }
     for (int i = tid; i < size; i += kPassThreads) pending_index[i] = -1;

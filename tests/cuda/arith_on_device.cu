@@ -14,6 +14,8 @@
 #include "orbgpu/arith/octree.hpp"
 #include "orbgpu/arith/octree_parallel.hpp"
 #include "orbgpu/arith/orientation.hpp"
+#include "orbgpu/arith/stereo.hpp"
+#include "cuda/block_sort.cuh"
 
 namespace orbgpu::test {
 namespace {
@@ -38,6 +40,13 @@ struct Dev {
 };
 
 unsigned blocks(size_t n) { return static_cast<unsigned>((n + 255) / 256); }
+
+// One block sorts each array (offsets[k] .. offsets[k + 1]) in place.
+__global__ void block_sort_kernel(arith::OctreeExpansion* items, const int* offsets, int* scratch,
+                                  arith::OctreeExpansion* out) {
+  const int lo = offsets[blockIdx.x], n = offsets[blockIdx.x + 1] - lo;
+  cuda::block_libstdcxx_sort(items + lo, n, scratch + 2 * lo, out + lo, arith::octree_detail::ExpansionLess{});
+}
 
 __global__ void atan_kernel(const float* y, const float* x, float* out, int n) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
@@ -174,6 +183,16 @@ std::vector<arith::ResizeYTap> device_resize_y_taps(int src_h, int dst_h) {
   ytap_kernel<<<blocks(dst_h), 256>>>(src_h, dst_h, arith::resize_scale(src_h, dst_h), out.p);
   check(cudaGetLastError(), "ytap_kernel");
   return out.get(dst_h);
+}
+
+std::vector<arith::OctreeExpansion> device_block_sort(const std::vector<arith::OctreeExpansion>& items,
+                                                     const std::vector<int>& offsets) {
+  Dev<arith::OctreeExpansion> a(items), out(items.size());
+  const Dev<int> off(offsets);
+  Dev<int> scratch(2 * items.size());
+  block_sort_kernel<<<static_cast<unsigned>(offsets.size() - 1), 1024>>>(a.p, off.p, scratch.p, out.p);
+  check(cudaGetLastError(), "block_sort_kernel");
+  return a.get(items.size());
 }
 
 }  // namespace orbgpu::test

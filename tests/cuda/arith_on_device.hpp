@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "orbgpu/arith/brief.hpp"
+#include "orbgpu/arith/octree.hpp"
 #include "orbgpu/arith/resize.hpp"
 #include "orbgpu/arith/sincos.hpp"
 
@@ -22,5 +23,8 @@ std::vector<arith::RotatedOffset> device_rotated_pattern(const std::vector<float
 std::vector<int> device_fast_scores(const std::vector<std::uint8_t>& image, int w, int h, int variant);
 std::vector<arith::ResizeXTap> device_resize_x_taps(int src_w, int dst_w);
 std::vector<arith::ResizeYTap> device_resize_y_taps(int src_h, int dst_h);
+// The quadtree kernel's block sort (cuda/block_sort.cuh) on each array offsets[k] .. offsets[k+1].
+std::vector<arith::OctreeExpansion> device_block_sort(const std::vector<arith::OctreeExpansion>& items,
+                                                     const std::vector<int>& offsets);
 
 }  // namespace orbgpu::test

@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "arith_on_device.hpp"
+#include "orbgpu/arith/introsort.hpp"
+#include "orbgpu/arith/octree.hpp"
 #include "cuda_test_support.hpp"
 #include "orbgpu/arith/brief_pattern.hpp"
 #include "orbgpu/arith/fast.hpp"
@@ -123,6 +125,33 @@ TEST(ArithOnDevice, ResizeTaps) {
       ASSERT_TRUE(hx.o0 == dx[k].o0 && hx.o1 == dx[k].o1 && hx.w0 == dx[k].w0 && hx.w1 == dx[k].w1) << src << "->" << dst << " x " << k;
       ASSERT_TRUE(hy.r0 == dy[k].r0 && hy.r1 == dy[k].r1 && hy.w0 == dy[k].w0 && hy.w1 == dy[k].w1) << src << "->" << dst << " y " << k;
     }
+  }
+}
+
+// The quadtree's block sort against libstdc++'s introsort (the host replica), ties included:
+// sizes around the insertion threshold, large arrays, all-equal keys and killer-like runs.
+TEST(ArithOnDevice, BlockSortEqualsLibstdcxx) {
+  ORBGPU_REQUIRE_GPU();
+  std::mt19937 rng(11);
+  std::vector<arith::OctreeExpansion> items;
+  std::vector<int> offsets{0};
+  for (int k = 0; k < 400; ++k) {
+    const int n = k < 100 ? k : std::uniform_int_distribution<int>(0, k % 7 == 0 ? 6000 : 700)(rng);
+    const int counts = std::uniform_int_distribution<int>(1, k % 3 == 0 ? 3 : 200)(rng);
+    const int x0s = std::uniform_int_distribution<int>(1, k % 4 == 0 ? 1 : 8)(rng);
+    for (int i = 0; i < n; ++i)
+      items.push_back({std::uniform_int_distribution<int>(1, counts)(rng),
+                       std::uniform_int_distribution<int>(0, x0s - 1)(rng), i});
+    offsets.push_back(static_cast<int>(items.size()));
+  }
+  const std::vector<arith::OctreeExpansion> got = device_block_sort(items, offsets);
+  for (size_t k = 0; k + 1 < offsets.size(); ++k) {
+    std::vector<arith::OctreeExpansion> expected(items.begin() + offsets[k], items.begin() + offsets[k + 1]);
+    arith::libstdcxx_sort(expected.data(), static_cast<int>(expected.size()), arith::octree_detail::ExpansionLess{});
+    for (size_t i = 0; i < expected.size(); ++i)
+      ASSERT_TRUE(expected[i].count == got[offsets[k] + i].count && expected[i].x0 == got[offsets[k] + i].x0 &&
+                  expected[i].node == got[offsets[k] + i].node)
+          << "array " << k << " (n " << expected.size() << ") differs at " << i;
   }
 }
 

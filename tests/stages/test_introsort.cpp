@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "orbgpu/arith/introsort.hpp"
+#include "orbgpu/arith/introsort_parallel.hpp"
 #include "stages/stage_test_support.hpp"
 
 namespace orbgpu::test {
@@ -281,6 +282,52 @@ TEST(Introsort, HeapSortEqualsPartialSortOfTheWholeRange) {
     std::partial_sort(expected.begin(), expected.end(), expected.end(), KeyLess{});
     arith::introsort_detail::heap_sort(items.data(), items.data() + items.size(), KeyLess{});
     ASSERT_EQ(items, expected) << "n=" << items.size();
+  }
+}
+
+
+// The level-by-level formulation the CUDA quadtree kernel runs (introsort_parallel.hpp).
+std::vector<Item> level_sorted(std::vector<Item> items) {
+  const int n = static_cast<int>(items.size());
+  std::vector<int> scratch(2 * static_cast<size_t>(n) + 1);
+  std::vector<Item> out(items.size());
+  arith::libstdcxx_sort_by_levels(items.data(), n, KeyLess{}, scratch.data(), out.data());
+  return items;
+}
+
+TEST(IntrosortByLevels, EqualsLibstdcxxWithTies) {
+  Rng rng(81);
+  for (int n = 0; n <= 300; ++n)
+    for (int rep = 0; rep < 6; ++rep) {
+      const std::vector<Item> items = random_items(rng, n);
+      ASSERT_EQ(std_sorted(items), level_sorted(items)) << "n=" << n;
+    }
+  for (int i = 0; i < 600; ++i) {
+    const std::vector<Item> items = random_items(rng, uniform_int(rng, 0, 2000));
+    ASSERT_EQ(std_sorted(items), level_sorted(items)) << "n=" << items.size();
+  }
+}
+
+TEST(IntrosortByLevels, StructuredAndKillerInputs) {
+  for (int n : {16, 17, 31, 32, 33, 100, 257, 1000, 2000}) {
+    std::vector<std::vector<Item>> inputs(6, std::vector<Item>(n));
+    for (int i = 0; i < n; ++i) {
+      inputs[0][i] = {i, 0, i};
+      inputs[1][i] = {n - i, 0, i};
+      inputs[2][i] = {7, 3, i};
+      inputs[3][i] = {std::min(i, n - 1 - i), 0, i};
+      inputs[4][i] = {i % 5, i % 3, i};
+      inputs[5][i] = {i % 2 ? i : n - i, i % 2, i};
+    }
+    for (const std::vector<Item>& items : inputs) ASSERT_EQ(std_sorted(items), level_sorted(items)) << "n=" << n;
+  }
+  for (int n : {64, 100, 333, 1000, 2000}) {  // these reach the heapsort fallback
+    const std::vector<int> keys = quicksort_killer_keys(n);
+    for (const int divisor : {1, 2, 5}) {
+      std::vector<Item> items(n);
+      for (int i = 0; i < n; ++i) items[i] = {keys[i] / divisor, 0, i};
+      ASSERT_EQ(std_sorted(items), level_sorted(items)) << "n=" << n << " divisor " << divisor;
+    }
   }
 }
 

@@ -125,11 +125,10 @@ ORBGPU_HD inline int floor_log2(int n) {
 
 }  // namespace introsort_detail
 
-// Sorts [first, first + n) exactly as libstdc++'s std::sort(first, first + n, less) does.
+// __introsort_loop on [lo, hi) of `first` with depth budget `depth` (no final insertion sort).
 template <class T, class Less>
-ORBGPU_HD inline void libstdcxx_sort(T* first, int n, Less less) {
+ORBGPU_HD inline void introsort_loop(T* first, int lo, int hi, int depth, Less less) {
   namespace d = introsort_detail;
-  if (n <= 1) return;
   struct Range {
     int lo, hi, depth;
   };
@@ -137,7 +136,7 @@ ORBGPU_HD inline void libstdcxx_sort(T* first, int n, Less less) {
   // the depth limit bounds the stack by 2*log2(n) + 2 entries.
   Range stack[2 * 32 + 4];
   int top = 0;
-  stack[top++] = Range{0, n, 2 * d::floor_log2(n)};
+  stack[top++] = Range{lo, hi, depth};
   while (top > 0) {
     Range r = stack[--top];
     while (r.hi - r.lo > d::kThreshold) {
@@ -155,6 +154,14 @@ ORBGPU_HD inline void libstdcxx_sort(T* first, int n, Less less) {
       r.hi = cut;
     }
   }
+}
+
+// Sorts [first, first + n) exactly as libstdc++'s std::sort(first, first + n, less) does.
+template <class T, class Less>
+ORBGPU_HD inline void libstdcxx_sort(T* first, int n, Less less) {
+  namespace d = introsort_detail;
+  if (n <= 1) return;
+  introsort_loop(first, 0, n, 2 * d::floor_log2(n), less);
   if (n > d::kThreshold) {
     d::insertion_sort(first, first + d::kThreshold, less);
     for (T* i = first + d::kThreshold; i != first + n; ++i) d::unguarded_linear_insert(i, less);
