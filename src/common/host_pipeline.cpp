@@ -29,27 +29,43 @@ HostPipeline::HostPipeline(const ExtractorConfig& config,
       prim_(std::move(primitives)),
       matcher_(matcher) {}
 
-std::vector<cv::Mat> HostPipeline::pyramid() const { return levels_; }
+std::vector<cv::Mat> HostPipeline::pyramid() const {
+  const ExclusiveUse::Scope in_use(in_use_);
+  return levels_;
+}
 
 std::vector<cv::Mat> HostPipeline::stereo_pyramid(int image) const {
+  const ExclusiveUse::Scope in_use(in_use_);
   if (image == 0) return levels_;
   if (image == 1) return right_levels_;
   throw std::out_of_range("orbgpu: a stereo pair has images 0 (left) and 1 (right)");
 }
 
+Features HostPipeline::extract(const cv::Mat& gray, LappingArea lapping) {
+  const ExclusiveUse::Scope in_use(in_use_);
+  return extract_one(gray, lapping);
+}
+
 StereoFeatures HostPipeline::extract_stereo(const cv::Mat& left, const cv::Mat& right,
                                             LappingArea left_lapping, LappingArea right_lapping) {
+  const ExclusiveUse::Scope in_use(in_use_);
+  return extract_pair(left, right, left_lapping, right_lapping);
+}
+
+StereoFeatures HostPipeline::extract_pair(const cv::Mat& left, const cv::Mat& right,
+                                          LappingArea left_lapping, LappingArea right_lapping) {
   StereoFeatures out;
-  out.right = extract(right, right_lapping);
+  out.right = extract_one(right, right_lapping);
   padded_.swap(right_padded_);
   levels_.swap(right_levels_);
-  out.left = extract(left, left_lapping);  // last, so pyramid() shows the left image
+  out.left = extract_one(left, left_lapping);  // last, so pyramid() shows the left image
   return out;
 }
 
 StereoFeatures HostPipeline::extract_stereo(const cv::Mat& left, const cv::Mat& right,
                                             const StereoCalibration& calibration) {
-  StereoFeatures out = extract_stereo(left, right, LappingArea{0, 0}, LappingArea{0, 0});
+  const ExclusiveUse::Scope in_use(in_use_);
+  StereoFeatures out = extract_pair(left, right, LappingArea{0, 0}, LappingArea{0, 0});
   out.matches = match_stereo(out.left, out.right, levels_, right_levels_, scales_, calibration,
                              matcher_);
   return out;
@@ -152,7 +168,7 @@ void HostPipeline::compute_descriptors(int level, const std::vector<cv::KeyPoint
   }
 }
 
-Features HostPipeline::extract(const cv::Mat& gray, LappingArea lapping) {
+Features HostPipeline::extract_one(const cv::Mat& gray, LappingArea lapping) {
   build_pyramid(gray);
   const int n_levels = scales_.levels();
   std::vector<std::vector<cv::KeyPoint>> per_level(n_levels);

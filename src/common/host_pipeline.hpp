@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "backend_impl.hpp"
+#include "exclusive_use.hpp"
 #include "host_stage_times.hpp"
 #include "orbgpu/extractor_config.hpp"
 #include "orbgpu/scale_tables.hpp"
@@ -23,10 +24,14 @@ class HostPipeline final : public BackendImpl {
                                 const StereoCalibration& calibration) override;
   std::vector<cv::Mat> pyramid() const override;
   std::vector<cv::Mat> stereo_pyramid(int image) const override;
-  // Stage times of later extractions are added to *times (null: not timed).
+  // The calls above throw std::logic_error while another thread is inside one of them
+  // (docs/threading.md). Stage times of later extractions are added to *times (null: not timed).
   void time_stages(HostStageTimes* times) { times_ = times; }
 
  private:
+  Features extract_one(const cv::Mat& gray, LappingArea lapping);
+  StereoFeatures extract_pair(const cv::Mat& left, const cv::Mat& right, LappingArea left_lapping,
+                              LappingArea right_lapping);
   void build_pyramid(const cv::Mat& image);
   std::vector<cv::KeyPoint> detect_and_distribute(int level) const;
   void compute_descriptors(int level, const std::vector<cv::KeyPoint>& keypoints,
@@ -41,6 +46,7 @@ class HostPipeline final : public BackendImpl {
   std::vector<cv::Mat> right_padded_, right_levels_;
   StereoMatcher matcher_;
   HostStageTimes* times_ = nullptr;
+  ExclusiveUse in_use_{"orbgpu::Extractor"};
 };
 
 }  // namespace orbgpu
