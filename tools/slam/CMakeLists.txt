@@ -16,6 +16,7 @@ find_package(nlohmann_json CONFIG REQUIRED)
 add_executable(orbgpu-slam
   main.cpp
   ate_report.cpp
+  feature_pipeline.cpp
   progress_line.cpp
   slam_options.cpp
   slam_run.cpp

@@ -6,6 +6,7 @@
 
 #include "ate_report.hpp"
 #include "common/tool_error.hpp"
+#include "feature_pipeline.hpp"
 #include "orbgpu/io/euroc.hpp"
 #include "orbgpu/slam/stereo_sequence.hpp"
 #include "orbgpu/slam/trajectory_io.hpp"
@@ -16,7 +17,6 @@ namespace orbgpu::tools {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
 }  // namespace
 
 RunSummary run_slam(const SlamOptions& options) {
@@ -32,56 +32,72 @@ RunSummary run_slam(const SlamOptions& options) {
 
   slam::SlamConfig config = options.slam;
   if (!options.fps_from_settings) config.fps = sequence->fps();
-  std::unique_ptr<Extractor> extractor;
+  std::unique_ptr<FeaturePipeline> features;
   try {
-    extractor = std::make_unique<Extractor>(options.extractor, options.backend);
+    features = std::make_unique<FeaturePipeline>(options.extractor, options.backend);
   } catch (const std::exception& e) {
     usage_error(std::string("--backend ") + to_string(options.backend) + ": " + e.what());
   }
   slam::FrameContext context;
   context.camera = sequence->camera();
-  context.scales = extractor->scales();
+  context.scales = features->scales();
   context.th_depth = config.th_depth_baselines * context.camera.baseline();
   slam::SlamSystem system(context, config);
-  const StereoCalibration calibration{static_cast<float>(context.camera.fx), static_cast<float>(context.camera.bf)};
+  features->set_calibration(
+      StereoCalibration{static_cast<float>(context.camera.fx), static_cast<float>(context.camera.bf)});
 
   RunSummary summary;
   summary.sequence_description = sequence->description();
   summary.camera = context.camera;
   summary.rectified_here = sequence->rectified_here();
+  summary.pipelined = features->pipelined();
   summary.warnings = sequence->warnings();
   for (const auto& w : summary.warnings) std::cerr << "orbgpu-slam: warning: " << w << '\n';
   std::size_t n = sequence->size();
   if (options.max_frames > 0 && options.max_frames < n) n = options.max_frames;
+  summary.frames.resize(n);
   ProgressLine progress(n, options.progress);
+  const char* nl = options.progress ? "\n" : "";
+
+  // Loads and submits the next readable frame from `i` on; unreadable ones are reported skipped.
+  std::size_t next = 0;
+  std::int64_t next_timestamp = 0;
+  const auto submit_from = [&](std::size_t i) {
+    for (; i < n; ++i) {
+      try {
+        const slam::StereoImages images = sequence->load(i);
+        features->submit(images.left, images.right);
+        next_timestamp = images.timestamp_ns;
+        return i;
+      } catch (const io::DatasetError& e) {
+        FrameStats& stats = summary.frames[i];
+        stats.skipped = true;
+        stats.skip_reason = e.what();
+        stats.report.timestamp_ns = sequence->timestamp_ns(i);
+        std::cerr << nl << "orbgpu-slam: warning: frame " << i << " skipped: " << e.what() << '\n';
+        ++summary.skipped;
+      }
+    }
+    return n;
+  };
+
   const auto start = Clock::now();
   std::size_t loaded = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    FrameStats stats;
-    slam::StereoImages images;
-    try {
-      images = sequence->load(i);
-    } catch (const io::DatasetError& e) {
-      stats.skipped = true;
-      stats.skip_reason = e.what();
-      stats.report.timestamp_ns = sequence->timestamp_ns(i);
-      std::cerr << (options.progress ? "\n" : "") << "orbgpu-slam: warning: frame " << i << " skipped: " << e.what() << '\n';
-      summary.frames.push_back(stats);
-      ++summary.skipped;
-      continue;
-    }
+  next = submit_from(0);
+  while (next < n) {
+    const std::size_t i = next;
+    const std::int64_t timestamp = next_timestamp;
+    FrameStats& stats = summary.frames[i];
+    StereoFeatures f = features->take(stats.features_ms);
+    next = submit_from(i + 1);  // the GPU extracts frame i+1 while frame i is tracked
     ++loaded;
-    const auto t0 = Clock::now();
-    StereoFeatures features = extractor->extract_stereo(images.left, images.right, calibration);
-    stats.features_ms = ms(t0, Clock::now());
-    stats.report = system.process(images.timestamp_ns, std::move(features));
+    stats.report = system.process(timestamp, std::move(f));
     const auto& r = stats.report;
     if (r.new_map && system.maps() > 1)
-      std::cerr << (options.progress ? "\n" : "") << "orbgpu-slam: new map #" << system.maps() << " initialized at frame " << i
+      std::cerr << nl << "orbgpu-slam: new map #" << system.maps() << " initialized at frame " << i
                 << " (tracking was lost; relocalization is not implemented)\n";
     if (r.state == slam::TrackingState::Lost)
-      std::cerr << (options.progress ? "\n" : "") << "orbgpu-slam: tracking lost at frame " << i << " (timestamp "
-                << r.timestamp_ns << ")\n";
+      std::cerr << nl << "orbgpu-slam: tracking lost at frame " << i << " (timestamp " << r.timestamp_ns << ")\n";
     summary.tracked += r.state == slam::TrackingState::Ok ? 1 : 0;
     summary.lost += r.state == slam::TrackingState::Lost ? 1 : 0;
     summary.uninitialized += r.state == slam::TrackingState::NotInitialized ? 1 : 0;
@@ -89,7 +105,7 @@ RunSummary run_slam(const SlamOptions& options) {
     summary.mean_tracking_cpu_ms += r.tracking_cpu_ms;
     summary.mean_features_ms += stats.features_ms;
     summary.mean_local_mapping_ms += r.local_mapping_ms;
-    summary.frames.push_back(stats);
+    summary.map_points = static_cast<std::size_t>(r.map_points);
     progress.update(i + 1, to_string(r.state) + ", " + std::to_string(r.tracked_points) + " points, " +
                                std::to_string(r.map_keyframes) + " keyframes");
   }
@@ -114,7 +130,6 @@ RunSummary run_slam(const SlamOptions& options) {
   }
   summary.keyframes = keyframes.size();
   summary.maps = system.maps();
-  if (!summary.frames.empty()) summary.map_points = static_cast<std::size_t>(summary.frames.back().report.map_points);
   if (options.gt) evaluate_against_ground_truth(options.sequence, camera, sequence->body_from_cam0(), summary);
   write_stats_json(out / "stats.json", options, summary);
   return summary;

@@ -21,6 +21,7 @@ struct RunSummary {
   std::string sequence_description;
   slam::StereoCamera camera;     // after rectification
   bool rectified_here = false;
+  bool pipelined = false;        // Cuda: extraction of frame t+1 overlapped the tracking of frame t
   std::vector<FrameStats> frames;
   std::vector<std::string> warnings;
   std::size_t tracked = 0, lost = 0, skipped = 0, uninitialized = 0;

@@ -13,6 +13,7 @@ void write_stats_json(const std::filesystem::path& file, const SlamOptions& opti
   j["sequence"] = summary.sequence_description;
   j["backend"] = to_string(options.backend);
   j["sequential"] = options.slam.sequential;
+  j["pipelined_extraction"] = summary.pipelined;
   j["warnings"] = summary.warnings;
   j["settings"] = {{"nfeatures", options.extractor.nfeatures},
                    {"scale_factor", options.extractor.scale_factor},
