@@ -2,7 +2,7 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-add_library(orbgpu_orbslam3 src/ORBextractor.cc src/backend_choice.cc)
+add_library(orbgpu_orbslam3 src/ORBextractor.cc src/ORBstereo.cc src/backend_choice.cc)
 add_library(orbgpu::orbgpu_orbslam3 ALIAS orbgpu_orbslam3)
 target_include_directories(orbgpu_orbslam3
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -22,7 +22,7 @@ install(TARGETS orbgpu_orbslam3 EXPORT orbgpu_orbslam3Targets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT orbgpu_orbslam3
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT orbgpu_orbslam3
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT orbgpu_orbslam3)
-install(FILES include/ORBextractor.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/orbgpu_orbslam3
+install(FILES include/ORBextractor.h include/ORBstereo.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/orbgpu_orbslam3
         COMPONENT orbgpu_orbslam3)
 
 set(ORBGPU_ORBSLAM3_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/orbgpu_orbslam3)

@@ -14,7 +14,8 @@ add_executable(orbgpu_orbslam3_tests
   test_mono_golden.cpp
   test_pyramid.cpp
   test_small_frames.cpp
-  test_stereo_golden.cpp)
+  test_stereo_golden.cpp
+  test_stereo_matches.cpp)
 target_include_directories(orbgpu_orbslam3_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orbgpu_orbslam3_tests PRIVATE orbgpu_orbslam3_frame_like orbgpu_orbslam3
   orbgpu_test_support opencv_imgcodecs GTest::gtest_main Threads::Threads)
@@ -29,7 +30,8 @@ add_executable(orbgpu_orbslam3_device_tests EXCLUDE_FROM_ALL
   test_mono_golden.cpp
   test_pyramid.cpp
   test_small_frames.cpp
-  test_stereo_golden.cpp)
+  test_stereo_golden.cpp
+  test_stereo_matches.cpp)
 target_include_directories(orbgpu_orbslam3_device_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orbgpu_orbslam3_device_tests PRIVATE orbgpu_orbslam3_frame_like
   orbgpu_orbslam3 orbgpu_test_support GTest::gtest_main Threads::Threads)

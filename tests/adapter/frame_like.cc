@@ -16,6 +16,15 @@ FrameLike::FrameLike(const cv::Mat& imLeft, const cv::Mat& imRight,
   threadRight.join();
 }
 
+FrameLike::FrameLike(const cv::Mat& imLeft, const cv::Mat& imRight,
+                     ORB_SLAM3::ORBextractor* extractorLeft,
+                     ORB_SLAM3::ORBextractor* extractorRight, float bf, float fx)
+    : FrameLike(imLeft, imRight, extractorLeft, extractorRight) {
+  if (mvKeys.empty()) return;  // the Frame returns before matching
+  ORB_SLAM3::ComputeStereoMatches(mpORBextractorLeft, mpORBextractorRight, mvKeys, mDescriptors,
+                                  mvKeysRight, mDescriptorsRight, bf, fx, mvuRight, mvDepth);
+}
+
 FrameLike::FrameLike(const cv::Mat& imGray, ORB_SLAM3::ORBextractor* extractor)
     : monoLeft(-2), monoRight(-2), mpORBextractorLeft(extractor), mpORBextractorRight(0) {
   CopyScaleInfo();

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ORBextractor.h"
+#include "ORBstereo.h"
 
 namespace orbgpu_adapter_test {
 
@@ -14,12 +15,16 @@ class FrameLike {
   // Pinhole stereo: left and right extracted on two threads, lapping area {0, 0} each.
   FrameLike(const cv::Mat& imLeft, const cv::Mat& imRight, ORB_SLAM3::ORBextractor* extractorLeft,
             ORB_SLAM3::ORBextractor* extractorRight);
+  // The same, then stereo matching as the Frame's ComputeStereoMatches() (mbf, fx as Frame has).
+  FrameLike(const cv::Mat& imLeft, const cv::Mat& imRight, ORB_SLAM3::ORBextractor* extractorLeft,
+            ORB_SLAM3::ORBextractor* extractorRight, float bf, float fx);
   // Monocular: lapping area {0, 1000}.
   FrameLike(const cv::Mat& imGray, ORB_SLAM3::ORBextractor* extractor);
   // Fisheye stereo passes the cameras' overlap range; here only the left image, with x0..x1.
   FrameLike(const cv::Mat& imLeft, ORB_SLAM3::ORBextractor* extractor, int x0, int x1);
 
   std::vector<cv::KeyPoint> mvKeys, mvKeysRight;
+  std::vector<float> mvuRight, mvDepth;
   cv::Mat mDescriptors, mDescriptorsRight;
   int monoLeft, monoRight;
 
