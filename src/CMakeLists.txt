@@ -12,6 +12,7 @@ set(ORBGPU_SOURCES
   stereo/match_stereo.cpp
   stereo/portable_matcher.cpp
   stereo/reference_matcher.cpp
+  stereo/stereo_calibration.cpp
   stereo/stereo_dump.cpp
   stereo/stereo_inputs.cpp)
 
@@ -38,3 +39,5 @@ if(ORBGPU_WITH_CUDA)
 endif()
 
 add_subdirectory(io)  # orbgpu_io: the EuRoC reader and image loading of the tools, tests and benchmarks
+add_subdirectory(eval)  # orbgpu_eval: trajectory evaluation (ATE, RPE, KITTI relative error) of orbgpu-eval
+add_subdirectory(slam)  # orbgpu_slam: the stereo SLAM system of orbgpu-slam

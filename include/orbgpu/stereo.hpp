@@ -6,6 +6,7 @@
 //   orbgpu::Extractor ex(config, orbgpu::Backend::Cuda);
 //   orbgpu::StereoFeatures s = ex.extract_stereo(left, right, orbgpu::StereoCalibration{435.2f, 47.872f});
 //   // s.matches.u_right[i], s.matches.depth[i]: -1 where left keypoint i has no match
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -24,6 +25,12 @@ struct StereoCalibration {
   // Throws std::invalid_argument unless both are finite and positive.
   void validate() const;
 };
+
+// Reads the rectified calibration from an ORB-SLAM3 settings file (YAML, as cv::FileStorage reads
+// it): Camera.fx and Camera.bf (the format before v1.0), or Camera1.fx and Stereo.b (v1.0's,
+// bf = fx * b in float). Throws std::runtime_error when the file cannot be read or has neither,
+// std::invalid_argument for values that are not finite and positive.
+StereoCalibration load_orbslam3_stereo_calibration(const std::string& path);
 
 // Host implementations of the matcher. Both give the same bits; the Cuda backend matches on the
 // device inside Extractor::extract_stereo.

@@ -1,4 +1,3 @@
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -6,16 +5,6 @@
 #include "stereo_inputs.hpp"
 
 namespace orbgpu {
-
-void StereoCalibration::validate() const {
-  auto check = [](float v, const char* name) {
-    if (!std::isfinite(v) || !(v > 0.0f))
-      throw std::invalid_argument(std::string("orbgpu: stereo calibration: ") + name +
-                                  " must be finite and positive, got " + std::to_string(v));
-  };
-  check(fx, "fx");
-  check(bf, "bf");
-}
 
 StereoMatches match_stereo(const Features& left, const Features& right,
                            const std::vector<cv::Mat>& left_levels,

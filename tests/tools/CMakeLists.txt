@@ -2,12 +2,13 @@
 if(TARGET orbgpu-extract)
   set(ORBGPU_EXTRACT_CASES
     golden_stereo golden_variant golden_portable cuda help summary fused_offsets missing_file
-    dump_dir settings bad_values no_images unreadable_image extraction_failure)
+    dump_dir settings bad_values no_images unreadable_image extraction_failure
+    stereo_golden stereo_errors)
   foreach(case ${ORBGPU_EXTRACT_CASES})
     add_test(NAME orbgpu_extract_${case}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/extract_cli_test.sh ${case}
                      $<TARGET_FILE:orbgpu-extract> ${ORBGPU_GOLDEN_DIR} ${ORBGPU_TEST_IMAGE_DIR}
-                     ${CMAKE_CURRENT_BINARY_DIR}/extract_${case})
+                     ${CMAKE_CURRENT_BINARY_DIR}/extract_${case} ${ORBGPU_GOLDEN_STEREO_DIR})
     set_tests_properties(orbgpu_extract_${case} PROPERTIES TIMEOUT 120 LABELS tools)
   endforeach()
 endif()

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Command-line tests of orbgpu-extract, one case per CTest test:
-#   extract_cli_test.sh CASE TOOL GOLDEN_DIR IMAGE_DIR WORK_DIR
+#   extract_cli_test.sh CASE TOOL GOLDEN_DIR IMAGE_DIR WORK_DIR [GOLDEN_STEREO_DIR]
 # Golden dumps are ${GOLDEN_DIR}/<set>/<name>.tsv (sets as in tests/support/golden.cpp).
 set -u
 
-CASE=$1 TOOL=$2 GOLDEN=$3 IMAGES=$4 WORK=$5
+CASE=$1 TOOL=$2 GOLDEN=$3 IMAGES=$4 WORK=$5 GSTEREO=${6:-}
 rm -rf "$WORK" && mkdir -p "$WORK" || exit 1
 cd "$WORK" || exit 1
 
@@ -171,6 +171,33 @@ case "$CASE" in
   extraction_failure)  # an image below ORB's 67x67 minimum
     { printf 'P5\n10 10\n255\n'; head -c 100 /dev/zero | tr '\0' '\200'; } >tiny.pgm
     expect_error 1 tiny.pgm --dump tiny.tsv
+    ;;
+  stereo_golden)  # --stereo writes the golden-stereo format, byte-identical to ORB-SLAM3's matcher
+    P=$GSTEREO/inputs
+    run --stereo "$P/aloe752_L.png" "$P/aloe752_R.png" --fx 435.2 --bf 47.872 --dump aloe.tsv
+    [[ $status -eq 0 ]] || fail "exit $status: $(cat err.txt)"
+    cmp -s aloe.tsv "$GSTEREO/aloe_752.tsv" || fail "aloe_752 differs: $(cmp aloe.tsv "$GSTEREO/aloe_752.tsv" 2>&1)"
+    grep -q '352 stereo matches' out.txt || fail "summary: $(cat out.txt)"
+    printf '%s\n' '%YAML:1.0' 'Camera.fx: 510.062' 'Camera.bf: 56.10682' 'ORBextractor.nFeatures: 1500' \
+      'ORBextractor.iniThFAST: 12' >chess.yaml
+    run --stereo "$P/chess03_L.png" "$P/chess03_R.png" --settings chess.yaml --backend portable --dump chess.tsv -q
+    [[ $status -eq 0 ]] || fail "exit $status: $(cat err.txt)"
+    cmp -s chess.tsv "$GSTEREO/chess03_12.tsv" || fail "chess03_12 differs: $(cmp chess.tsv "$GSTEREO/chess03_12.tsv" 2>&1)"
+    [[ ! -s out.txt ]] || fail "--quiet printed: $(cat out.txt)"
+    ;;
+  stereo_errors)
+    P=$GSTEREO/inputs
+    expect_error 2 --stereo "$P/aloe752_L.png" "$P/aloe752_R.png" --dump x.tsv
+    expect_error 2 --stereo "$P/aloe752_L.png" "$P/chess01_R.png" --fx 435.2 --bf 47.872
+    expect_error 2 --stereo "$P/aloe752_L.png" "$P/aloe752_R.png" --fx -1 --bf 47.872
+    expect_error 2 --stereo "$P/aloe752_L.png" "$P/aloe752_R.png" --fx 435.2 --bf 47.872 --dump-dir d
+    expect_error 2 --stereo "$P/aloe752_L.png" "$P/aloe752_R.png" --fx 435.2 --bf 47.872 --lapping 0 1000
+    expect_error 2 --stereo "$P/aloe752_L.png" "$P/missing.png" --fx 435.2 --bf 47.872
+    expect_error 2 "$P/aloe752_L.png" --fx 435.2
+    expect_error 2 "$P/aloe752_L.png" --stereo "$P/aloe752_L.png" "$P/aloe752_R.png"
+    printf '%s\n' '%YAML:1.0' 'Camera.fx: 435.2' >nobf.yaml
+    expect_error 2 --stereo "$P/aloe752_L.png" "$P/aloe752_R.png" --settings nobf.yaml
+    [[ ! -e x.tsv ]] || fail "a failed run wrote a dump"
     ;;
   *)
     fail "unknown case"

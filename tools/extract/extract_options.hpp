@@ -2,13 +2,16 @@
 // The command line of orbgpu-extract.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "orbgpu/extractor.hpp"
 
 namespace orbgpu::tools {
 
 struct ExtractOptions {
-  std::string input;     // an image, or a folder of images
+  std::string input;     // an image, or a folder of images (empty with --stereo)
+  std::vector<std::string> stereo;  // --stereo LEFT RIGHT: a rectified pair, with matching
+  StereoCalibration calibration;    // --fx/--bf, or Camera.* of --settings (stereo only)
   std::string dump;      // --dump FILE (single image), empty if not given
   std::string dump_dir;  // --dump-dir DIR (one <stem>.tsv per image), empty if not given
   Backend backend = Backend::Reference;

@@ -12,6 +12,7 @@
 #include "image_inputs.hpp"
 #include "orbgpu/dump.hpp"
 #include "orbgpu/extractor.hpp"
+#include "orbgpu/stereo_dump.hpp"
 #include "tool_error.hpp"
 
 namespace fs = std::filesystem;
@@ -55,10 +56,48 @@ std::string dump_path(const ExtractOptions& o, const fs::path& image) {
   return {};
 }
 
+int run_stereo(const ExtractOptions& o, Extractor& extractor) {
+  const fs::path left_path(o.stereo[0]), right_path(o.stereo[1]);
+  const cv::Mat left = read_gray_image(left_path), right = read_gray_image(right_path);
+  if (left.size() != right.size())
+    usage_error("'" + o.stereo[0] + "' is " + std::to_string(left.cols) + "x" + std::to_string(left.rows) +
+                " but '" + o.stereo[1] + "' is " + std::to_string(right.cols) + "x" + std::to_string(right.rows) +
+                "; a rectified pair has equal sizes");
+  StereoFeatures pair;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    pair = extractor.extract_stereo(left, right, o.calibration);
+  } catch (const std::exception& e) {
+    throw ToolError(kExitExtractionFailed, "stereo extraction failed on '" + o.stereo[0] + "' and '" +
+                                               o.stereo[1] + "': " + e.what());
+  }
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (!o.dump.empty()) {
+    try {
+      write_stereo_dump(o.dump, pair, left.size(), o.calibration);
+    } catch (const std::exception& e) {
+      usage_error(e.what());
+    }
+  }
+  if (!o.quiet) {
+    int matched = 0;
+    for (float u : pair.matches.u_right) matched += u != -1.0f;
+    std::cout << left_path.filename().string() << " + " << right_path.filename().string() << ": "
+              << left.cols << "x" << left.rows << ", " << pair.left.keypoints.size() << " left and "
+              << pair.right.keypoints.size() << " right keypoints, " << matched << " stereo matches, " << ms
+              << " ms\n";
+  }
+  return kExitSuccess;
+}
+
 int run(int argc, char** argv) {
   const std::optional<ExtractOptions> parsed = parse_extract_options(argc, argv);
   if (!parsed) return kExitSuccess;
   const ExtractOptions& o = *parsed;
+  if (!o.stereo.empty()) {
+    Extractor extractor = make_extractor(o);
+    return run_stereo(o, extractor);
+  }
   const std::vector<fs::path> images = input_images(o);
   prepare_dump_dir(o.dump_dir);
   Extractor extractor = make_extractor(o);
