@@ -2,7 +2,7 @@
 if(TARGET orbgpu-extract)
   set(ORBGPU_EXTRACT_CASES
     golden_stereo golden_variant golden_portable cuda help summary fused_offsets missing_file
-    dump_dir settings bad_values no_images unreadable_image extraction_failure
+    dump_dir settings bad_values no_images unreadable_image ascii_pgm extraction_failure
     stereo_golden stereo_errors)
   foreach(case ${ORBGPU_EXTRACT_CASES})
     add_test(NAME orbgpu_extract_${case}

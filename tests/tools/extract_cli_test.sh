@@ -168,6 +168,12 @@ case "$CASE" in
     expect_error 2 junk.png --dump junk.tsv
     grep -q 'junk.png' err.txt || fail "the error does not name the file: $(cat err.txt)"
     ;;
+  ascii_pgm)  # ASCII PGM (P2) is decoded by OpenCV in builds with image codecs
+    { echo P2; echo 80 80; echo 255; for _ in $(seq 6400); do echo 128; done; } >flat.pgm
+    run flat.pgm --dump flat.tsv
+    [[ $status -eq 0 ]] || fail "exit $status: $(cat err.txt)"
+    grep -q '^# n=0 monoIndex=0 w=80 h=80' flat.tsv || fail "unexpected dump: $(head -1 flat.tsv)"
+    ;;
   extraction_failure)  # an image below ORB's 67x67 minimum
     { printf 'P5\n10 10\n255\n'; head -c 100 /dev/zero | tr '\0' '\200'; } >tiny.pgm
     expect_error 1 tiny.pgm --dump tiny.tsv
