@@ -4,7 +4,8 @@
 #   cuda          find_package(orbgpu COMPONENTS cuda) on that prefix: succeeds iff WITH_CUDA,
 #                 and otherwise fails with a message that says why
 #   tools         cmake --install of the tools component; each installed tool answers --help
-#   subdirectory  add_subdirectory(SOURCE_DIR) in the consumer (a host-only build)
+#   subdirectory  the consumer takes SOURCE_DIR in with FetchContent, i.e. add_subdirectory (a
+#                 host-only build)
 # Run with -DMODE= -DBUILD_DIR= -DSOURCE_DIR= -DSCRATCH= -DCONSUMER_DIR= [-DWITH_CUDA=] [-DTOOLS=].
 cmake_minimum_required(VERSION 3.24)
 

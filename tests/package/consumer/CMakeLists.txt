@@ -1,12 +1,15 @@
 # A tiny user of orbgpu, built two ways by tests/package/check_package.cmake:
 #   installed:     -DCMAKE_PREFIX_PATH=<prefix>          find_package(orbgpu)
-#   subdirectory:  -DORBGPU_SOURCE=<orbgpu checkout>     add_subdirectory(<checkout>)
+#   subdirectory:  -DORBGPU_SOURCE=<orbgpu checkout>     FetchContent of the checkout (which
+#                                                        add_subdirectory()s it)
 # -DCONSUMER_REQUIRE_CUDA=ON asks for the package's cuda component.
 cmake_minimum_required(VERSION 3.24)
 project(orbgpu_consumer CXX)
 
 if(ORBGPU_SOURCE)
-  add_subdirectory(${ORBGPU_SOURCE} orbgpu)
+  include(FetchContent)
+  FetchContent_Declare(orbgpu SOURCE_DIR ${ORBGPU_SOURCE})
+  FetchContent_MakeAvailable(orbgpu)
 elseif(CONSUMER_REQUIRE_CUDA)
   find_package(orbgpu 0.1 REQUIRED COMPONENTS cuda)
 else()
