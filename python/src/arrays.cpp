@@ -19,7 +19,8 @@ static_assert(sizeof(KeypointRecord) == 24, "KEYPOINT_DTYPE is packed");
 
 const char* const kFieldNames[] = {"x", "y", "size", "angle", "response", "octave"};
 
-// A NumPy array owning `bytes` of new memory filled by `fill`.
+// A new NumPy array of `count` elements of T in the given shape, filled by `fill`; the array owns
+// its memory (freed with it).
 template <typename T, typename Fill>
 nb::object numpy_array(std::size_t count, std::initializer_list<std::size_t> shape, Fill fill) {
   std::unique_ptr<T[]> data(new T[count == 0 ? 1 : count]);
@@ -69,6 +70,9 @@ cv::Mat image_from_array(const AnyArray& image, const char* what) {
   if (image.ndim() != 2 || image.dtype() != nb::dtype<std::uint8_t>())
     throw std::invalid_argument(std::string("orbgpu: ") + what +
                                 " must be a 2-D uint8 array (8-bit gray), got " + describe(image));
+  constexpr std::size_t kLargestSide = 1u << 30;  // far above the extractor's own limit
+  if (image.shape(0) > kLargestSide || image.shape(1) > kLargestSide)
+    throw std::invalid_argument(std::string("orbgpu: ") + what + " is too large");
   const int rows = static_cast<int>(image.shape(0));
   const int cols = static_cast<int>(image.shape(1));
   if (rows == 0 || cols == 0) return cv::Mat();  // the extractor reports an empty image
