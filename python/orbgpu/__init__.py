@@ -19,15 +19,31 @@ from ._orbgpu import (  # noqa: F401  (the public API)
     compare_features,
     cuda_available,
     format_dump,
+    format_stereo_dump,
     load_gray_image,
     match_stereo,
     read_dump,
+    read_stereo_dump,
     scale_tables,
     write_dump,
+    write_stereo_dump,
 )
 from . import _orbgpu
 
 __version__ = "0.1.0"
+
+
+def _read_settings(settings, loader):
+    """Runs loader on a settings file given as a path or as YAML text (starting with %YAML)."""
+    if isinstance(settings, str) and settings.lstrip().startswith("%YAML"):
+        fd, path = tempfile.mkstemp(suffix=".yaml")
+        try:
+            with os.fdopen(fd, "w") as f:
+                f.write(settings)
+            return loader(path)
+        finally:
+            os.unlink(path)
+    return loader(os.fspath(settings))
 
 
 def parse_settings(settings):
@@ -38,15 +54,15 @@ def parse_settings(settings):
     Keys the file lacks keep the Extractor defaults. Raises ValueError for out-of-range values
     and RuntimeError when the file cannot be read or parsed.
     """
-    if isinstance(settings, str) and settings.lstrip().startswith("%YAML"):
-        fd, path = tempfile.mkstemp(suffix=".yaml")
-        try:
-            with os.fdopen(fd, "w") as f:
-                f.write(settings)
-            return _orbgpu._load_settings(path)
-        finally:
-            os.unlink(path)
-    return _orbgpu._load_settings(os.fspath(settings))
+    return _read_settings(settings, _orbgpu._load_settings)
+
+
+def parse_stereo_settings(settings):
+    """The rectified calibration of an ORB-SLAM3 settings file (a path or the YAML text) as a
+    :class:`StereoCalibration`: Camera.fx and Camera.bf, or v1.0's Camera1.fx and Stereo.b.
+    Raises RuntimeError when the file cannot be read or has neither, ValueError for values that
+    are not finite and positive."""
+    return _read_settings(settings, _orbgpu._load_stereo_settings)
 
 
 def to_cv_keypoints(keypoints):
@@ -63,7 +79,7 @@ def to_cv_keypoints(keypoints):
 
 __all__ = [
     "KEYPOINT_DTYPE", "Extractor", "FrameAgreement", "OctaveAgreement", "StereoCalibration",
-    "StereoFeatures", "compare_features", "cuda_available", "format_dump", "load_gray_image",
-    "match_stereo", "parse_settings", "read_dump",
-    "scale_tables", "to_cv_keypoints", "write_dump",
+    "StereoFeatures", "compare_features", "cuda_available", "format_dump", "format_stereo_dump",
+    "load_gray_image", "match_stereo", "parse_settings", "parse_stereo_settings", "read_dump",
+    "read_stereo_dump", "scale_tables", "to_cv_keypoints", "write_dump", "write_stereo_dump",
 ]

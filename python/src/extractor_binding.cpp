@@ -42,6 +42,7 @@ PyStereoFeatures to_python(const StereoFeatures& s) {
   out.right_mono_count = s.right.mono_count;
   out.u_right = floats_to_array({});  // filled by the calibrated extract_stereo (stereo_binding.cpp)
   out.depth = floats_to_array({});
+  out.native = s;
   return out;
 }
 

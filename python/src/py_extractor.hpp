@@ -37,6 +37,7 @@ struct PyStereoFeatures {
   nanobind::tuple left, right;
   int left_mono_count = 0, right_mono_count = 0;
   nanobind::object u_right, depth;  // float32, one per left keypoint (empty without matching)
+  StereoFeatures native;            // the same, for the stereo dump functions
 };
 // Both sides; u_right and depth empty (the calibrated extract_stereo fills them).
 PyStereoFeatures to_python(const StereoFeatures& features);

@@ -1,14 +1,17 @@
-// Rectified-stereo matching (orbgpu/stereo.hpp): StereoCalibration, the calibrated
-// Extractor.extract_stereo, Extractor.stereo_pyramid and the bare match_stereo.
+// Rectified-stereo matching (orbgpu/stereo.hpp, stereo_dump.hpp): StereoCalibration and its
+// settings files, the calibrated Extractor.extract_stereo, Extractor.stereo_pyramid, the bare
+// match_stereo and the stereo dump format.
 #include <string>
 #include <vector>
 
+#include <nanobind/stl/pair.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
 #include "arrays.hpp"
-#include "py_extractor.hpp"
 #include "orbgpu/stereo.hpp"
+#include "orbgpu/stereo_dump.hpp"
+#include "py_extractor.hpp"
 
 namespace nb = nanobind;
 using namespace nb::literals;
@@ -20,6 +23,20 @@ StereoMatcher parse_matcher(const std::string& name) {
   if (name == "portable") return StereoMatcher::Portable;
   if (name == "reference") return StereoMatcher::Reference;
   throw std::invalid_argument("orbgpu: matcher must be 'portable' or 'reference', got '" + name + "'");
+}
+
+using Size = std::pair<int, int>;  // (width, height)
+
+nb::dict stereo_dump_dict(const StereoDump& d) {
+  nb::dict out;
+  out["left_count"] = d.left_count;
+  out["right_count"] = d.right_count;
+  out["matched"] = d.matched;
+  out["image_size"] = nb::make_tuple(d.image_size.width, d.image_size.height);
+  out["calibration"] = d.calibration;
+  out["u_right"] = floats_to_array(d.matches.u_right);
+  out["depth"] = floats_to_array(d.matches.depth);
+  return out;
 }
 
 std::vector<cv::Mat> levels_from_list(const nb::handle& levels, const char* what) {
@@ -97,6 +114,24 @@ void bind_stereo_matching(nb::module_& m, nb::class_<PyExtractor>& extractor) {
         "ORB-SLAM3's stereo matching of two extractions made with lapping (0, 0) and their "
         "pyramids (Extractor.pyramid() of each image; the scale settings must be the "
         "extractions'): (u_right, depth), float32, -1 where unmatched.");
+
+  m.def("_load_stereo_settings", &load_orbslam3_stereo_calibration, "path"_a);
+  m.def("format_stereo_dump", [](const PyStereoFeatures& pair, const Size& image_size,
+                                 const StereoCalibration& calibration) {
+          return format_stereo_dump(pair.native, cv::Size(image_size.first, image_size.second),
+                                    calibration);
+        }, "pair"_a, "image_size"_a, "calibration"_a,
+        "The stereo-match dump of a calibrated extract_stereo result (image_size = (width, "
+        "height)), byte for byte what orbgpu-extract --stereo --dump writes.");
+  m.def("write_stereo_dump", [](const std::string& path, const PyStereoFeatures& pair,
+                                const Size& image_size, const StereoCalibration& calibration) {
+          write_stereo_dump(path, pair.native, cv::Size(image_size.first, image_size.second),
+                            calibration);
+        }, "path"_a, "pair"_a, "image_size"_a, "calibration"_a);
+  m.def("read_stereo_dump", [](const std::string& path) { return stereo_dump_dict(read_stereo_dump(path)); },
+        "path"_a,
+        "Reads a stereo-match dump: a dict of left_count, right_count, matched, image_size, "
+        "calibration, u_right and depth.");
 }
 
 }  // namespace orbgpu::python

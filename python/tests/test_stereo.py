@@ -1,5 +1,6 @@
 """Stereo matching through the bindings, byte for byte against ORB-SLAM3's stereo goldens."""
 import pathlib
+import subprocess
 
 import numpy as np
 import pytest
@@ -36,6 +37,40 @@ def test_calibrated_pair_equals_orbslam3_golden(image_dir, stereo_golden_dir):
     golden_left = (stereo_golden_dir / "aloe_full.L.tsv").read_text()
     size = (left.shape[1], left.shape[0])
     assert orbgpu.format_dump(*pair.left, size, pair.left_mono_count) == golden_left
+    assert orbgpu.format_stereo_dump(pair, size, calibration) == (
+        stereo_golden_dir / "aloe_full.tsv").read_text()
+
+
+def test_stereo_dump_equals_the_tool(tmp_path, stereo_golden_dir, extract_tool):
+    inputs = stereo_golden_dir / "inputs"
+    left = orbgpu.load_gray_image(str(inputs / "chess01_L.png"))
+    right = orbgpu.load_gray_image(str(inputs / "chess01_R.png"))
+    calibration = orbgpu.parse_stereo_settings(
+        "%YAML:1.0\nCamera.fx: 510.062\nCamera.bf: 56.10682\n")
+    pair = orbgpu.Extractor(backend="portable").extract_stereo(left, right, calibration)
+    size = (left.shape[1], left.shape[0])
+    orbgpu.write_stereo_dump(str(tmp_path / "py.tsv"), pair, size, calibration)
+    subprocess.run([str(extract_tool), "--stereo", str(inputs / "chess01_L.png"),
+                    str(inputs / "chess01_R.png"), "--fx", "510.062", "--bf", "56.10682",
+                    "--backend", "portable", "--dump", str(tmp_path / "tool.tsv"), "--quiet"],
+                   check=True)
+    assert (tmp_path / "py.tsv").read_bytes() == (tmp_path / "tool.tsv").read_bytes()
+    dump = orbgpu.read_stereo_dump(str(tmp_path / "tool.tsv"))
+    assert dump["u_right"].tobytes() == pair.u_right.tobytes()
+    assert dump["depth"].tobytes() == pair.depth.tobytes()
+    assert dump["image_size"] == size and dump["left_count"] == len(pair.left[0])
+    assert dump["calibration"].fx == calibration.fx
+
+
+def test_parse_stereo_settings(tmp_path):
+    v1 = orbgpu.parse_stereo_settings("%YAML:1.0\nCamera1.fx: 435.2\nStereo.b: 0.11\n")
+    assert v1.fx == np.float32(435.2) and v1.bf == np.float32(435.2) * np.float32(0.11)
+    path = tmp_path / "old.yaml"
+    path.write_text("%YAML:1.0\nCamera.fx: 718.856\nCamera.bf: 386.1448\n")
+    old = orbgpu.parse_stereo_settings(path)
+    assert (old.fx, old.bf) == (np.float32(718.856), np.float32(386.1448))
+    with pytest.raises(RuntimeError, match="no stereo calibration"):
+        orbgpu.parse_stereo_settings("%YAML:1.0\nCamera.fx: 435.2\n")
 
 
 def test_match_stereo_equals_the_calibrated_extraction():
