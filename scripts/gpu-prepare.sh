@@ -13,7 +13,7 @@ jobs=$(nproc)
 
 cmake -S . -B build-dev -DCMAKE_CUDA_ARCHITECTURES=90 -DBUILD_SHARED_LIBS=ON -DORBGPU_BUILD_SYNTH=OFF \
   -DORBGPU_BUILD_TOOLS=ON -DORBGPU_IMAGE_CODECS=OFF > /dev/null
-programs=(orbgpu_cuda_tests orbgpu_bench orbgpu_orbslam3_device_tests orbgpu-agree)
+programs=(orbgpu_cuda_tests orbgpu_bench orbgpu_orbslam3_device_tests orbgpu-agree orbgpu_soak)
 make -C build-dev -j"$jobs" "${programs[@]}" > /dev/null
 rm -rf .device
 "$bundle" -o .device "${programs[@]/#/build-dev/bin/}"
