@@ -9,18 +9,13 @@
 #include <string_view>
 #include <vector>
 
+#include "text_io.hpp"
+
 namespace orbgpu {
 namespace {
 
-std::string format_float(float v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v));
-  return buf;
-}
-
-[[noreturn]] void fail(const std::string& name, int line, const std::string& what) {
-  throw std::runtime_error(name + ":" + std::to_string(line) + ": " + what);
-}
+using detail::fail_at_line;
+using detail::format_float9;
 
 int hex_digit(char c) {
   if (c >= '0' && c <= '9') return c - '0';
@@ -63,8 +58,8 @@ std::string format_dump(const Features& f, cv::Size image_size) {
   static const char* digits = "0123456789abcdef";
   for (int i = 0; i < n; ++i) {
     const cv::KeyPoint& k = f.keypoints[i];
-    out += std::to_string(i) + '\t' + format_float(k.pt.x) + '\t' + format_float(k.pt.y) + '\t' +
-           format_float(k.size) + '\t' + format_float(k.angle) + '\t' + format_float(k.response) +
+    out += std::to_string(i) + '\t' + format_float9(k.pt.x) + '\t' + format_float9(k.pt.y) + '\t' +
+           format_float9(k.size) + '\t' + format_float9(k.angle) + '\t' + format_float9(k.response) +
            '\t' + std::to_string(k.octave) + '\t';
     const std::uint8_t* d = f.descriptors.ptr<std::uint8_t>(i);
     for (int b = 0; b < 32; ++b) {
@@ -85,28 +80,28 @@ void write_dump(const std::string& path, const Features& features, cv::Size imag
 
 Dump parse_dump(std::istream& in, const std::string& name) {
   std::string line;
-  if (!std::getline(in, line)) fail(name, 1, "empty file, expected '# n=... monoIndex=...'");
+  if (!std::getline(in, line)) fail_at_line(name, 1, "empty file, expected '# n=... monoIndex=...'");
   Dump d;
   int n = 0;
   if (!parse_header(line, n, d.features.mono_count, d.image_size) || n < 0)
-    fail(name, 1, "bad header '" + line + "'");
+    fail_at_line(name, 1, "bad header '" + line + "'");
   // Storage grows with the lines actually read: a header's count alone allocates nothing.
   std::vector<std::uint8_t> descriptor_bytes;
   for (int i = 0; i < n; ++i) {
     const int lineno = i + 2;
-    if (!std::getline(in, line)) fail(name, lineno, "file ends after " + std::to_string(i) + " of " + std::to_string(n) + " keypoints");
+    if (!std::getline(in, line)) fail_at_line(name, lineno, "file ends after " + std::to_string(i) + " of " + std::to_string(n) + " keypoints");
     std::istringstream ls(line);
     int index = -1, octave = 0;
     float x, y, size, angle, response;
     std::string hex;
     if (!(ls >> index >> x >> y >> size >> angle >> response >> octave >> hex) || index != i ||
         hex.size() != 64)
-      fail(name, lineno, "malformed keypoint line");
+      fail_at_line(name, lineno, "malformed keypoint line");
     cv::KeyPoint k(x, y, size, angle, response, octave, -1);
     d.features.keypoints.push_back(k);
     for (int b = 0; b < 32; ++b) {
       const int hi = hex_digit(hex[2 * b]), lo = hex_digit(hex[2 * b + 1]);
-      if (hi < 0 || lo < 0) fail(name, lineno, "bad descriptor hex");
+      if (hi < 0 || lo < 0) fail_at_line(name, lineno, "bad descriptor hex");
       descriptor_bytes.push_back(static_cast<std::uint8_t>(hi * 16 + lo));
     }
   }

@@ -67,10 +67,7 @@ StereoFeatures Extractor::extract_stereo(const cv::Mat& left, const cv::Mat& rig
 
 StereoFeatures Extractor::extract_stereo(const cv::Mat& left, const cv::Mat& right,
                                          const StereoCalibration& calibration) {
-  check_input_image(left, "left image");
-  check_input_image(right, "right image");
-  check_stereo_pair(left, right);
-  calibration.validate();
+  check_stereo_input(left, right, calibration);
   return impl_->extract_stereo(left, right, calibration);
 }
 

@@ -7,6 +7,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "text_io.hpp"
+
 namespace orbgpu {
 namespace {
 
@@ -39,13 +41,7 @@ void ExtractorConfig::validate() const {
 }
 
 ExtractorConfig load_orbslam3_settings(const std::string& path, ExtractorConfig defaults) {
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error("cannot parse ORB-SLAM3 settings '" + path + "': " + e.what());
-  }
-  if (!fs.isOpened()) throw std::runtime_error("cannot open ORB-SLAM3 settings '" + path + "'");
+  const cv::FileStorage fs = detail::open_orbslam3_settings(path);
   ExtractorConfig c = defaults;
   auto read_int = [&](const char* key, int& out) {
     const cv::FileNode n = fs[key];

@@ -24,7 +24,11 @@ void check_input_image(const cv::Mat& image, const char* what) {
                                 std::to_string(kMaxImageSide));
 }
 
-void check_stereo_pair(const cv::Mat& left, const cv::Mat& right) {
+void check_stereo_input(const cv::Mat& left, const cv::Mat& right,
+                        const StereoCalibration& calibration) {
+  check_input_image(left, "left image");
+  check_input_image(right, "right image");
+  calibration.validate();
   if (left.size() != right.size())
     throw std::invalid_argument("orbgpu: the left image is " + std::to_string(left.cols) + "x" +
                                 std::to_string(left.rows) + " but the right image is " +

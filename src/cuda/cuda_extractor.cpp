@@ -493,10 +493,7 @@ void CudaExtractor::submit_stereo(const cv::Mat& left, const cv::Mat& right,
 }
 void CudaExtractor::submit_stereo(const cv::Mat& left, const cv::Mat& right,
                                   const StereoCalibration& calibration) {
-  check_input_image(left, "left image");
-  check_input_image(right, "right image");
-  check_stereo_pair(left, right);
-  calibration.validate();
+  check_stereo_input(left, right, calibration);
   impl_->submit_host({left, right}, {LappingArea{0, 0}, LappingArea{0, 0}}, true, &calibration);
 }
 bool CudaExtractor::pending() const { return impl_->pending(); }

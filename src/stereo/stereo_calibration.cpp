@@ -4,6 +4,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "../common/text_io.hpp"
 #include "orbgpu/stereo.hpp"
 
 namespace orbgpu {
@@ -30,13 +31,7 @@ void StereoCalibration::validate() const {
 }
 
 StereoCalibration load_orbslam3_stereo_calibration(const std::string& path) {
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error("cannot parse ORB-SLAM3 settings '" + path + "': " + e.what());
-  }
-  if (!fs.isOpened()) throw std::runtime_error("cannot open ORB-SLAM3 settings '" + path + "'");
+  const cv::FileStorage fs = detail::open_orbslam3_settings(path);
   StereoCalibration c;
   const float old_fx = number(fs, "Camera.fx", path), old_bf = number(fs, "Camera.bf", path);
   const float new_fx = number(fs, "Camera1.fx", path), baseline = number(fs, "Stereo.b", path);

@@ -6,17 +6,15 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "../common/text_io.hpp"
+
 namespace orbgpu {
 namespace {
 
-std::string format_float(float v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v));
-  return buf;
-}
+using detail::format_float9;
 
 [[noreturn]] void fail(const std::string& name, int line, const std::string& what) {
-  throw std::runtime_error(name + ":" + std::to_string(line) + ": " + what);
+  detail::fail_at_line(name, line, what);
 }
 
 // Reads "key=value" with the expected key from the header stream.
@@ -54,10 +52,10 @@ std::string format_stereo_dump(const StereoFeatures& pair, cv::Size image_size,
   std::string out = "# nLeft=" + std::to_string(n) +
                     " nRight=" + std::to_string(pair.right.keypoints.size()) +
                     " matched=" + std::to_string(matched) + " w=" + std::to_string(image_size.width) +
-                    " h=" + std::to_string(image_size.height) + " fx=" + format_float(calibration.fx) +
-                    " bf=" + format_float(calibration.bf) + "\n";
+                    " h=" + std::to_string(image_size.height) + " fx=" + format_float9(calibration.fx) +
+                    " bf=" + format_float9(calibration.bf) + "\n";
   for (size_t i = 0; i < m.u_right.size(); ++i)
-    out += std::to_string(i) + '\t' + format_float(m.u_right[i]) + '\t' + format_float(m.depth[i]) + '\n';
+    out += std::to_string(i) + '\t' + format_float9(m.u_right[i]) + '\t' + format_float9(m.depth[i]) + '\n';
   return out;
 }
 
