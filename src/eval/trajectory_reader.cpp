@@ -155,6 +155,16 @@ TrajectoryFile read_trajectory_file(const fs::path& file, TrajectoryFormat forma
   const bool nanoseconds = result.time_unit == TimeUnit::nanoseconds;
   // Dividing (not multiplying by 1e-9) gives the same doubles as evo's reader.
   for (const double stamp : raw.stamps) result.trajectory.timestamps.push_back(nanoseconds ? stamp / 1e9 : stamp);
+  // Nanosecond stamps one double apart can divide to the same number of seconds (e.g.
+  // 1122363259158050944 and ...51072); Trajectory promises strictly increasing seconds.
+  const std::vector<double>& seconds = result.trajectory.timestamps;
+  for (std::size_t i = 1; i < seconds.size(); ++i) {
+    if (!(seconds[i] > seconds[i - 1])) {
+      throw DatasetError(file, raw.lines[i],
+                         "this timestamp and the one on line " + std::to_string(raw.lines[i - 1]) +
+                             " are too close to tell apart in seconds (double precision)");
+    }
+  }
   return result;
 }
 

@@ -6,10 +6,12 @@
 #include <gtest/gtest.h>
 
 #include "orbgpu/dump.hpp"
+#include "orbgpu/eval/trajectory_file.hpp"
 #include "orbgpu/extractor.hpp"
 #include "orbgpu/extractor_config.hpp"
 #include "orbgpu/scale_tables.hpp"
 #include "fuzz_support.hpp"
+#include "orbgpu/io/euroc.hpp"
 
 namespace orbgpu::fuzz {
 namespace {
@@ -104,6 +106,26 @@ TEST(ConfigFindings, FeaturesPerLevelMayExceedNfeaturesAsInOrbSlam3) {
   config.nlevels = 6;
   const ScaleTables tables = ScaleTables::compute(config);
   EXPECT_EQ(tables.features_per_level, (std::vector<int>{1000, 167, 28, 5, 1, 0}));
+}
+
+// trajectory_file finding_nanoseconds_equal_in_seconds (found reviewing what the harness
+// requires): two nanosecond stamps one double apart, strictly increasing as read, divide to the
+// same number of seconds, and Trajectory::timestamps promises strictly increasing seconds.
+TEST(TrajectoryFindings, NanosecondStampsThatCollapseInSecondsAreRejected) {
+  const std::filesystem::path file = ScratchDir::write(
+      "collapse.csv", "1122363259158050944,0,0,0,1,0,0,0\n1122363259158051072,0,0,0,1,0,0,0\n");
+  try {
+    eval::read_trajectory_file(file, eval::TrajectoryFormat::euroc_csv);
+    FAIL() << "no DatasetError";
+  } catch (const io::DatasetError& e) {
+    EXPECT_EQ(e.line(), 2u);
+    EXPECT_TRUE(contains(e.what(), "too close to tell apart in seconds")) << e.what();
+  }
+  const std::filesystem::path apart = ScratchDir::write(
+      "apart.csv", "1122363259158050944,0,0,0,1,0,0,0\n1122363259158051328,0,0,0,1,0,0,0\n");
+  const eval::TrajectoryFile ok = eval::read_trajectory_file(apart, eval::TrajectoryFormat::euroc_csv);
+  ASSERT_EQ(ok.trajectory.timestamps.size(), 2u);
+  EXPECT_LT(ok.trajectory.timestamps[0], ok.trajectory.timestamps[1]);
 }
 
 }  // namespace
