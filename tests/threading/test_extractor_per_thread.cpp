@@ -28,8 +28,7 @@ constexpr const char* kNoCuda =
 // The golden dump text is exact: %.9g prints every float so that it reads back bit for bit.
 std::string dump_of(const Features& f, const cv::Mat& image) { return format_dump(f, image.size()); }
 
-// What one extractor on one thread gives for each frame (and each frame's stereo pair with the
-// next frame of the same size, where there is one: here the frame with itself shifted).
+// What one extractor on one thread gives for each frame, in the golden dump text.
 template <typename MakeExtractor>
 std::vector<std::string> single_thread(const std::vector<cv::Mat>& frames, MakeExtractor make) {
   auto extractor = make();
