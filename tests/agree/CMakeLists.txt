@@ -4,7 +4,7 @@ if(NOT TARGET orbgpu_agree)  # src/agree
 endif()
 include(GoogleTest)
 
-add_executable(orbgpu_agree_tests comparison_test.cpp accumulator_test.cpp)
+add_executable(orbgpu_agree_tests comparison_test.cpp accumulator_test.cpp stereo_agreement_test.cpp)
 target_link_libraries(orbgpu_agree_tests PRIVATE orbgpu_agree GTest::gtest_main)
 gtest_discover_tests(orbgpu_agree_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60 LABELS agree)
 

@@ -322,6 +322,176 @@ TEST_F(AgreeCli, BadUsage) {
     EXPECT_NE(help.output.find(option), std::string::npos) << option;
 }
 
+// --- stereo matches of --camera both pairs -------------------------------------------------
+
+TEST_F(AgreeCli, EurocStereoMatchesAreComparedWithTheSequenceCalibration) {
+  if (!have_synth()) GTEST_SKIP() << "built without orbgpu-synth";
+  const fs::path out = dir() / "report";
+  const Result r = agree(quoted(sequence()) + " --camera both --backends portable reference --json " +
+                         quoted(dir() / "a.json") + " --out-dir " + quoted(out) + " --require 100");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("stereo matches: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("left keypoints identical (100.000%)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bit-identical"), std::string::npos) << r.output;
+  const json report = read_json(dir() / "a.json");
+  expect_full_agreement(report);
+  const json& stereo = report.at("stereo");
+  ASSERT_TRUE(stereo.at("compared").get<bool>()) << stereo.dump(2);
+  EXPECT_EQ(stereo.at("pairs_compared").get<int>(), 10);
+  EXPECT_EQ(stereo.at("pairs_skipped").get<int>(), 0);
+  ASSERT_EQ(stereo.at("pairs").size(), 10u);
+  EXPECT_EQ(stereo.at("pairs").at(0).at("name").get<std::string>().rfind("cam0/", 0), 0u);
+  const json& total = stereo.at("total");
+  EXPECT_DOUBLE_EQ(total.at("identical_rate").get<double>(), 1.0);
+  EXPECT_TRUE(total.at("identical").get<bool>());
+  EXPECT_EQ(total.at("mismatch_count").get<int>(), 0);
+  // One entry per left keypoint: the left images' keypoints, i.e. those of the cam0/ frames.
+  int left_keypoints = 0;
+  for (const json& frame : report.at("frames"))
+    if (frame.at("name").get<std::string>().rfind("cam0/", 0) == 0) left_keypoints += frame.at("reference_count").get<int>();
+  EXPECT_EQ(total.at("compared").get<int>(), left_keypoints);
+  EXPECT_EQ(total.at("identical_entries").get<int>(), left_keypoints);
+  EXPECT_GT(total.at("reference_matched").get<int>(), 0);  // a textured scene: something matches
+  EXPECT_EQ(total.at("reference_matched").get<int>(), total.at("candidate_matched").get<int>());
+  EXPECT_EQ(total.at("both_matched").get<int>(), total.at("reference_matched").get<int>());
+  // orbgpu-synth's rig: cam1 0.11 m along cam0's x axis.
+  const json& calibration = stereo.at("calibration");
+  const double fx = calibration.at("fx").get<double>(), bf = calibration.at("bf").get<double>();
+  EXPECT_GT(fx, 0.0);
+  EXPECT_NEAR(bf / fx, 0.11, 1e-6);
+  EXPECT_NE(calibration.at("source").get<std::string>().find("sensor.yaml"), std::string::npos);
+  EXPECT_TRUE(report.at("passed").get<bool>());
+  const std::string markdown = read_text(out / "report.md");
+  EXPECT_NE(markdown.find("## Stereo matches"), std::string::npos);
+  EXPECT_NE(markdown.find("Identical entries"), std::string::npos);
+}
+
+TEST_F(AgreeCli, StereoCalibrationFromFlagsThenSettings) {
+  if (!have_synth()) GTEST_SKIP() << "built without orbgpu-synth";
+  const std::string common = quoted(sequence()) + " --camera both --count 2 --backends portable reference --quiet --json " +
+                             quoted(dir() / "a.json");
+  ASSERT_EQ(agree(common + " --fx 300 --bf 45.5").status, 0);
+  json calibration = read_json(dir() / "a.json").at("stereo").at("calibration");
+  EXPECT_EQ(calibration.at("fx").get<double>(), 300.0);
+  EXPECT_EQ(calibration.at("bf").get<double>(), 45.5);
+  EXPECT_EQ(calibration.at("source").get<std::string>(), "--fx/--bf");
+
+  const fs::path settings = dir() / "stereo.yaml";
+  std::ofstream(settings) << "%YAML:1.0\nCamera.fx: 250.0\nCamera.bf: 27.5\n";
+  Result r = agree(common + " --settings " + quoted(settings));
+  ASSERT_EQ(r.status, 0) << r.output;
+  json report = read_json(dir() / "a.json");
+  calibration = report.at("stereo").at("calibration");
+  EXPECT_EQ(calibration.at("fx").get<double>(), 250.0);
+  EXPECT_EQ(calibration.at("bf").get<double>(), 27.5);
+  EXPECT_NE(calibration.at("source").get<std::string>().find("--settings"), std::string::npos);
+  EXPECT_TRUE(report.at("stereo").at("total").at("identical").get<bool>());
+
+  // Flags win over the settings file.
+  ASSERT_EQ(agree(common + " --settings " + quoted(settings) + " --fx 300 --bf 45.5").status, 0);
+  EXPECT_EQ(read_json(dir() / "a.json").at("stereo").at("calibration").at("fx").get<double>(), 300.0);
+
+  // Settings without a stereo calibration leave the sequence's.
+  const fs::path mono = dir() / "mono.yaml";
+  std::ofstream(mono) << "%YAML:1.0\nORBextractor.nFeatures: 800\n";
+  r = agree(common + " --settings " + quoted(mono));
+  ASSERT_EQ(r.status, 0) << r.output;
+  report = read_json(dir() / "a.json");
+  EXPECT_EQ(report.at("config").at("nfeatures").get<int>(), 800);
+  EXPECT_NE(report.at("stereo").at("calibration").at("source").get<std::string>().find("sensor.yaml"),
+            std::string::npos);
+
+  // A settings calibration that is present but not positive is an error.
+  const fs::path bad = dir() / "bad.yaml";
+  std::ofstream(bad) << "%YAML:1.0\nCamera.fx: 250.0\nCamera.bf: -3.0\n";
+  r = agree(common + " --settings " + quoted(bad));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("bad.yaml"), std::string::npos) << r.output;
+}
+
+TEST_F(AgreeCli, StereoMatchesOffOrNotComparable) {
+  if (!have_synth()) GTEST_SKIP() << "built without orbgpu-synth";
+  const std::string common = quoted(sequence()) + " --count 2 --backends portable reference --json " +
+                             quoted(dir() / "a.json");
+  // Monocular runs say nothing of stereo.
+  Result r = agree(common);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("stereo"), std::string::npos) << r.output;
+  EXPECT_FALSE(read_json(dir() / "a.json").contains("stereo"));
+
+  r = agree(common + " --camera both --no-stereo-matches");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("stereo"), std::string::npos) << r.output;
+  EXPECT_FALSE(read_json(dir() / "a.json").contains("stereo"));
+
+  // extract_stereo uses lapping {0, 0}: {0, 0} is compared, anything else is said to be not.
+  r = agree(common + " --camera both --lapping 0 0");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(read_json(dir() / "a.json").at("stereo").at("compared").get<bool>());
+  r = agree(common + " --camera both --lapping 10 40");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("stereo matches: not compared"), std::string::npos) << r.output;
+  const json stereo = read_json(dir() / "a.json").at("stereo");
+  EXPECT_FALSE(stereo.at("compared").get<bool>());
+  EXPECT_NE(stereo.at("reason").get<std::string>().find("lapping"), std::string::npos);
+}
+
+TEST_F(AgreeCli, StereoMatchesAreNotComparedAgainstDumps) {
+  if (!have_synth()) GTEST_SKIP() << "built without orbgpu-synth";
+  const fs::path dumps = dir() / "dumps";
+  for (const char* camera : {"cam0", "cam1"}) {
+    const Result e = extract(quoted(sequence() / "mav0" / camera / "data") + " --quiet --dump-dir " +
+                             quoted(dumps / camera));
+    ASSERT_EQ(e.status, 0) << e.output;
+  }
+  const Result r = agree(quoted(sequence()) + " --camera both --count 2 --backend portable --against " +
+                         quoted(dumps) + " --json " + quoted(dir() / "a.json") + " --require 100");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("stereo matches: not compared"), std::string::npos) << r.output;
+  const json report = read_json(dir() / "a.json");
+  expect_full_agreement(report);
+  EXPECT_FALSE(report.at("stereo").at("compared").get<bool>());
+  EXPECT_NE(report.at("stereo").at("reason").get<std::string>().find("dumps"), std::string::npos);
+}
+
+TEST_F(AgreeCli, SequenceWithoutCam1CalibrationWarnsAndComparesKeypoints) {
+  if (!have_synth()) GTEST_SKIP() << "built without orbgpu-synth";
+  const fs::path copy = dir() / "seq";
+  fs::copy(sequence(), copy, fs::copy_options::recursive);
+  ASSERT_TRUE(fs::remove(copy / "mav0" / "cam1" / "sensor.yaml"));
+  const Result r = agree(quoted(copy) + " --camera both --count 2 --backends portable reference --json " +
+                         quoted(dir() / "a.json") + " --require 100");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: stereo matches not compared"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--fx"), std::string::npos) << r.output;
+  const json report = read_json(dir() / "a.json");
+  expect_full_agreement(report);
+  EXPECT_FALSE(report.contains("stereo"));
+}
+
+TEST_F(AgreeCli, StereoFlagErrors) {
+  const std::string input = have_synth() ? quoted(sequence()) : quoted(kImageDir / "vtest.avi");
+  const std::string both = input + " --camera both --backends portable reference ";
+  const auto expect_error = [&](const std::string& arguments, const std::string& message) {
+    const Result r = agree(arguments);
+    EXPECT_EQ(r.status, 2) << arguments << "\n" << r.output;
+    EXPECT_NE(r.output.find("orbgpu-agree: error: " + message), std::string::npos) << arguments << "\n" << r.output;
+  };
+  expect_error(both + "--fx 435.2", "--fx needs --bf");
+  expect_error(both + "--bf 47.9", "--bf needs --fx");
+  expect_error(both + "--fx 0 --bf 47.9", "--fx must be a positive number");
+  expect_error(both + "--fx=-435.2 --bf 47.9", "--fx must be a positive number");
+  expect_error(both + "--fx 435.2 --bf 0", "--bf must be a positive number");
+  expect_error(both + "--fx 435.2 --bf=-1", "--bf must be a positive number");
+  expect_error(both + "--fx nan --bf 47.9", "--fx must be a positive number");
+  expect_error(both + "--fx 435.2 --bf 1e300", "--fx/--bf:");
+  expect_error(input + " --camera 0 --fx 435.2 --bf 47.9", "--fx and --bf calibrate the stereo");
+  EXPECT_EQ(agree(both + "--no-stereo-matches --fx 435.2 --bf 47.9").status, 2);
+  const Result help = agree("--help");
+  for (const char* option : {"--fx", "--bf", "--no-stereo-matches"})
+    EXPECT_NE(help.output.find(option), std::string::npos) << option;
+}
+
 TEST_F(AgreeCli, Cuda) {
   const fs::path folder = copy_doc_images();
   const Result r = agree(quoted(folder) + " --backends cuda reference --json " + quoted(dir() / "a.json"));

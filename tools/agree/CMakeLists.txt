@@ -12,6 +12,7 @@ add_executable(orbgpu-agree
   comparison_run.cpp
   dump_side.cpp
   euroc_frames.cpp
+  euroc_stereo_calibration.cpp
   image_frames.cpp
   json_report.cpp
   markdown_report.cpp
@@ -19,6 +20,8 @@ add_executable(orbgpu-agree
   overlay_figure.cpp
   percent_text.cpp
   progress_bar.cpp
+  stereo_setup.cpp
+  stereo_text.cpp
   summary_table.cpp)
 target_link_libraries(orbgpu-agree PRIVATE orbgpu_tool_common orbgpu_agree orbgpu_io CLI11::CLI11
                       nlohmann_json::nlohmann_json)

@@ -1,5 +1,6 @@
 #include "agree_options.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -26,7 +27,11 @@ constexpr const char* kDescription =
     "breakdown and the first mismatches. Exact agreement (--require) is the share of output rows\n"
     "identical in keypoint and descriptor. Unreadable frames are skipped and listed.\n"
     "The extractor settings default to ORB-SLAM3's EuRoC ones; --settings reads them from an\n"
-    "ORB-SLAM3 settings file, explicit flags override it.\n";
+    "ORB-SLAM3 settings file, explicit flags override it.\n"
+    "With --camera both, both backend sides also run ORB-SLAM3's stereo matching on each pair and\n"
+    "the matches (u_right and depth of every left keypoint) are compared bitwise too, with the\n"
+    "calibration of --fx/--bf, else of --settings (Camera.fx/Camera.bf or Camera1.fx/Stereo.b), else\n"
+    "of the sequence's cam0/cam1 sensor.yaml (fx of cam0, bf = fx * baseline length).\n";
 
 constexpr const char* kFooter =
     "Dumps for --against: <DIR>/<image stem>.tsv for image folders and one EuRoC camera (the PNG\n"
@@ -39,7 +44,8 @@ constexpr const char* kFooter =
     "  orbgpu-agree MH_01_easy/mav0 --backend cuda --against orbslam3_dumps/ --count 200\n"
     "\n"
     "Exit status: 0 on success, 2 for invalid usage, unreadable inputs, an unavailable backend or\n"
-    "when no frame could be compared, 3 when exact agreement is below --require, 1 otherwise.";
+    "when no frame could be compared, 3 when exact agreement (or, where stereo matches are compared,\n"
+    "their identity rate) is below --require, 1 otherwise.";
 
 Backend backend_option(const std::string& option, const std::string& name) {
   try {
@@ -68,6 +74,24 @@ std::optional<cv::Size> settings_image_size(const std::string& path) {
   }
 }
 
+// --fx/--bf: both or neither, finite and positive.
+std::optional<StereoCalibration> stereo_flags(const CLI::Option& fx_opt, double fx, const CLI::Option& bf_opt,
+                                              double bf) {
+  const bool has_fx = fx_opt.count() > 0, has_bf = bf_opt.count() > 0;
+  if (!has_fx && !has_bf) return std::nullopt;
+  if (!has_bf) usage_error("--fx needs --bf (the baseline in metres times fx)");
+  if (!has_fx) usage_error("--bf needs --fx (the focal length of the rectified left camera in pixels)");
+  if (!(std::isfinite(fx) && fx > 0)) usage_error("--fx must be a positive number of pixels, got " + fx_opt.results().front());
+  if (!(std::isfinite(bf) && bf > 0)) usage_error("--bf must be a positive number, got " + bf_opt.results().front());
+  const StereoCalibration calibration{static_cast<float>(fx), static_cast<float>(bf)};
+  try {
+    calibration.validate();  // e.g. a value beyond float's range
+  } catch (const std::invalid_argument& e) {
+    usage_error(std::string("--fx/--bf: ") + e.what());
+  }
+  return calibration;
+}
+
 }  // namespace
 
 std::string to_string(CameraChoice camera) {
@@ -90,6 +114,7 @@ std::optional<AgreeOptions> parse_agree_options(int argc, char** argv) {
   std::string candidate_name;
   tools::ExtractorFlags extractor_flags;
   double require = 0;
+  double fx = 0, bf = 0;
 
   app.add_option("input", options.input, "EuRoC/ASL sequence, image folder, image or video file")
       ->required()->type_name("INPUT");
@@ -109,6 +134,14 @@ std::optional<AgreeOptions> parse_agree_options(int argc, char** argv) {
   extractor_flags.add_to(app, options.settings_path,
       "Lapping area of every frame: keypoints with A <= x <= B go last, reversed [default: none]",
       "Read ORBextractor.* (and Camera.width/height, checked against the frames) of an ORB-SLAM3 settings file");
+  CLI::Option* fx_opt = app.add_option("--fx", fx,
+      "Stereo matching of --camera both: fx of the rectified left camera (pixels) [from --settings or the sequence]")
+      ->type_name("F");
+  CLI::Option* bf_opt = app.add_option("--bf", bf,
+      "Stereo matching of --camera both: baseline (m) times fx, ORB-SLAM3's Camera.bf")->type_name("B");
+  CLI::Option* no_stereo_opt = app.add_flag("--no-stereo-matches", options.no_stereo_matches,
+      "With --camera both, compare the keypoints only, not the stereo matches");
+  no_stereo_opt->excludes(fx_opt)->excludes(bf_opt);
   app.add_option("--json", options.json_path, "Write all figures, per frame and in total, to FILE")->type_name("FILE");
   app.add_option("--out-dir", options.out_dir, "Write report.md, agreement.png and overlay.png into DIR")->type_name("DIR");
   CLI::Option* require_opt = app.add_option("--require", require,
@@ -144,6 +177,9 @@ std::optional<AgreeOptions> parse_agree_options(int argc, char** argv) {
   options.config = extractor_flags.resolve(options.settings_path);
   if (!options.settings_path.empty()) options.settings_image_size = settings_image_size(options.settings_path);
   options.lapping = extractor_flags.lapping();
+  options.stereo_flags = stereo_flags(*fx_opt, fx, *bf_opt, bf);
+  if (options.stereo_flags && options.camera != CameraChoice::Both)
+    usage_error("--fx and --bf calibrate the stereo matching of --camera both");
   if (require_opt->count() > 0) {
     if (!(require >= 0 && require <= 100)) usage_error("--require must be a percentage in [0, 100]");
     options.require_percent = require;

@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include "orbgpu/extractor.hpp"
+#include "orbgpu/stereo.hpp"
 
 namespace orbgpu::agree {
 
@@ -32,6 +33,10 @@ struct AgreeOptions {
   LappingArea lapping = LappingArea::none();
   std::string settings_path;                 // empty if not given
   std::optional<cv::Size> settings_image_size;  // Camera.width/height of --settings
+
+  // Stereo matching of --camera both pairs (stereo_setup.hpp picks the calibration).
+  std::optional<StereoCalibration> stereo_flags;  // --fx/--bf, validated
+  bool no_stereo_matches = false;                 // --no-stereo-matches
 
   std::string json_path;
   std::string out_dir;

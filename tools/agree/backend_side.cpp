@@ -8,26 +8,36 @@ namespace {
 
 class BackendSide : public FeatureSide {
  public:
-  BackendSide(Backend backend, const ExtractorConfig& config, LappingArea lapping)
-      : extractor_(start(backend, config)), lapping_(lapping) {}
+  BackendSide(Backend backend, const ExtractorConfig& config, LappingArea lapping,
+              const std::optional<StereoCalibration>& stereo)
+      : extractor_(start(backend, config)), lapping_(lapping), stereo_(stereo) {}
 
   std::string label() const override { return to_string(extractor_.backend()); }
 
-  std::vector<SideResult> features(const InputFrame& frame) override {
+  SideFrame features(const InputFrame& frame) override {
     const std::vector<InputImage>& images = frame.images;
+    std::string pair_problem;
     if (images.size() == 2 && images[0].problem.empty() && images[1].problem.empty()) {
       // A stereo pair goes through extract_stereo, the path ORB-SLAM3 adapters use.
       try {
-        StereoFeatures pair = extractor_.extract_stereo(images[0].gray, images[1].gray, lapping_, lapping_);
-        std::vector<SideResult> results(2);
-        results[0].features = std::move(pair.left);
-        results[1].features = std::move(pair.right);
-        return results;
-      } catch (const std::exception&) {
+        StereoFeatures pair = stereo_ ? extractor_.extract_stereo(images[0].gray, images[1].gray, *stereo_)
+                                      : extractor_.extract_stereo(images[0].gray, images[1].gray, lapping_, lapping_);
+        SideFrame result;
+        result.images.resize(2);
+        result.images[0].features = std::move(pair.left);
+        result.images[1].features = std::move(pair.right);
+        if (stereo_) result.matches = std::move(pair.matches);
+        return result;
+      } catch (const std::exception& e) {
         // fall through: extracting one by one tells which image fails
+        pair_problem = "the " + label() + " backend could not match the pair: " + e.what();
       }
     }
-    std::vector<SideResult> results(images.size());
+    SideFrame frame_result;
+    if (stereo_ && images.size() == 2)
+      frame_result.matches_problem = pair_problem.empty() ? "an image of the pair could not be read" : pair_problem;
+    std::vector<SideResult>& results = frame_result.images;
+    results.resize(images.size());
     for (size_t i = 0; i < images.size(); ++i) {
       if (!images[i].problem.empty()) {
         results[i].problem = images[i].problem;
@@ -39,7 +49,7 @@ class BackendSide : public FeatureSide {
         results[i].problem = "the " + label() + " backend failed on '" + images[i].name + "': " + e.what();
       }
     }
-    return results;
+    return frame_result;
   }
 
  private:
@@ -55,12 +65,14 @@ class BackendSide : public FeatureSide {
 
   Extractor extractor_;
   LappingArea lapping_;
+  std::optional<StereoCalibration> stereo_;
 };
 
 }  // namespace
 
-std::unique_ptr<FeatureSide> make_backend_side(Backend backend, const ExtractorConfig& config, LappingArea lapping) {
-  return std::make_unique<BackendSide>(backend, config, lapping);
+std::unique_ptr<FeatureSide> make_backend_side(Backend backend, const ExtractorConfig& config, LappingArea lapping,
+                                               const std::optional<StereoCalibration>& stereo) {
+  return std::make_unique<BackendSide>(backend, config, lapping, stereo);
 }
 
 }  // namespace orbgpu::agree

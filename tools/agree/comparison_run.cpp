@@ -10,12 +10,37 @@ namespace {
 
 std::string size_text(cv::Size size) { return std::to_string(size.width) + "x" + std::to_string(size.height); }
 
+// Compares the pair's matches when both sides have them, else records why not.
+void compare_pair_matches(StereoComparison& stereo, const InputFrame& frame, const SideFrame& ref,
+                          const SideFrame& cand, int max_mismatches) {
+  const std::string name = frame.images.at(0).name;  // entries belong to the left keypoints
+  if (!ref.matches || !cand.matches) {
+    const std::string& problem = !ref.matches ? ref.matches_problem : cand.matches_problem;
+    stereo.totals.skip(name, problem.empty() ? "no stereo matches" : problem);
+    return;
+  }
+  stereo.totals.add(name, compare_stereo_matches(*ref.matches, *cand.matches, max_mismatches));
+}
+
 }  // namespace
 
+bool meets_requirement(const ComparisonRun& run, double percent) {
+  if (run.accumulator.total().identical_row_rate() * 100.0 < percent) return false;
+  return !run.stereo || run.stereo->totals.total().identical_rate() * 100.0 >= percent;
+}
+
+bool all_identical(const ComparisonRun& run) {
+  return run.accumulator.total().identical() && (!run.stereo || run.stereo->totals.total().identical());
+}
+
 ComparisonRun run_comparison(FrameSource& source, FeatureSide& reference, FeatureSide& candidate,
-                             const AgreeOptions& options) {
+                             const AgreeOptions& options, const StereoSetup& stereo) {
   ComparisonRun run{source.description(), source.kind(), reference.label(), candidate.label(),
                     AgreementAccumulator(options.max_mismatches), std::nullopt, std::nullopt};
+  if (stereo.calibration)
+    run.stereo = StereoComparison{*stereo.calibration, stereo.calibration_source,
+                                  StereoAgreementTotals(options.max_mismatches)};
+  run.stereo_not_compared = stereo.not_compared;
   ProgressBar progress(!options.quiet, source.frame_count());
   const auto warn = [&](const std::string& message) {
     if (!options.quiet) progress.print_line("orbgpu-agree: warning: " + message);
@@ -26,13 +51,17 @@ ComparisonRun run_comparison(FrameSource& source, FeatureSide& reference, Featur
   std::size_t frames_done = 0;
   while (std::optional<InputFrame> frame = source.next()) {
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<SideResult> ref = reference.features(*frame);
+    const SideFrame ref_frame = reference.features(*frame);
     const auto t1 = std::chrono::steady_clock::now();
-    const std::vector<SideResult> cand = candidate.features(*frame);
+    const SideFrame cand_frame = candidate.features(*frame);
     const auto t2 = std::chrono::steady_clock::now();
     run.reference_seconds += std::chrono::duration<double>(t1 - t0).count();
     run.candidate_seconds += std::chrono::duration<double>(t2 - t1).count();
     ++run.timed_frames;
+    const std::vector<SideResult>& ref = ref_frame.images;
+    const std::vector<SideResult>& cand = cand_frame.images;
+    if (run.stereo && frame->images.size() == 2)
+      compare_pair_matches(*run.stereo, *frame, ref_frame, cand_frame, options.max_mismatches);
     for (size_t i = 0; i < frame->images.size(); ++i) {
       const InputImage& image = frame->images[i];
       const std::string& problem = !image.problem.empty() ? image.problem

@@ -21,10 +21,12 @@ class DumpSide : public FeatureSide {
 
   std::string label() const override { return "dumps in '" + dir_.string() + "'"; }
 
-  std::vector<SideResult> features(const InputFrame& frame) override {
-    std::vector<SideResult> results(frame.images.size());
-    for (size_t i = 0; i < frame.images.size(); ++i) results[i] = read(frame.images[i]);
-    return results;
+  // Dumps hold no stereo matches: SideFrame::matches stays empty.
+  SideFrame features(const InputFrame& frame) override {
+    SideFrame result;
+    result.images.resize(frame.images.size());
+    for (size_t i = 0; i < frame.images.size(); ++i) result.images[i] = read(frame.images[i]);
+    return result;
   }
 
  private:

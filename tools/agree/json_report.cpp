@@ -49,7 +49,53 @@ json config_json(const AgreeOptions& o) {
           {"settings", o.settings_path.empty() ? json(nullptr) : json(o.settings_path)}};
 }
 
+json stereo_entry_json(const std::optional<StereoEntry>& e) {
+  if (!e) return nullptr;
+  return {{"u_right", e->u_right}, {"depth", e->depth}};
+}
+
+json stereo_run_json(const ComparisonRun& run) {
+  if (!run.stereo) return {{"compared", false}, {"reason", run.stereo_not_compared}};
+  const StereoComparison& s = *run.stereo;
+  json pairs = json::array();
+  for (const StereoPairRecord& r : s.totals.pairs()) {
+    json p = stereo_agreement_json(r.agreement);
+    p["name"] = r.name;
+    pairs.push_back(p);
+  }
+  json skipped = json::array();
+  for (const SkippedStereoPair& p : s.totals.skipped()) skipped.push_back({{"name", p.name}, {"reason", p.reason}});
+  return {{"compared", true},
+          {"calibration", {{"fx", s.calibration.fx}, {"bf", s.calibration.bf}, {"source", s.calibration_source}}},
+          {"pairs_compared", s.totals.pairs().size()},
+          {"pairs_skipped", s.totals.skipped().size()},
+          {"total", stereo_agreement_json(s.totals.total())},
+          {"pairs", pairs},
+          {"skipped", skipped}};
+}
+
 }  // namespace
+
+json stereo_agreement_json(const StereoAgreement& a) {
+  json mismatches = json::array();
+  for (const StereoMismatch& m : a.mismatches) {
+    json j = {{"index", m.index}, {"reference", stereo_entry_json(m.reference)},
+              {"candidate", stereo_entry_json(m.candidate)}};
+    if (!m.frame.empty()) j["frame"] = m.frame;
+    mismatches.push_back(j);
+  }
+  return {{"reference_count", a.reference_count},
+          {"candidate_count", a.candidate_count},
+          {"compared", a.compared},
+          {"identical_entries", a.identical_entries},
+          {"reference_matched", a.reference_matched},
+          {"candidate_matched", a.candidate_matched},
+          {"both_matched", a.both_matched},
+          {"identical_rate", a.identical_rate()},
+          {"identical", a.identical()},
+          {"mismatch_count", a.mismatch_count},
+          {"mismatches", mismatches}};
+}
 
 json agreement_json(const FrameAgreement& a) {
   json j = {{"reference_count", a.reference_count},
@@ -107,10 +153,11 @@ json run_json(const ComparisonRun& run, const AgreeOptions& options) {
             {"frames", frames},
             {"skipped", skipped}};
   if (options.camera_given || run.source_kind == "euroc") j["input"]["camera"] = to_string(options.camera);
+  if (run.stereo || !run.stereo_not_compared.empty()) j["stereo"] = stereo_run_json(run);
   if (run.size_warning) j["warnings"] = json::array({*run.size_warning});
   if (options.require_percent) {
     j["require_percent"] = *options.require_percent;
-    j["passed"] = total.identical_row_rate() * 100.0 >= *options.require_percent;
+    j["passed"] = meets_requirement(run, *options.require_percent);
   }
   return j;
 }

@@ -9,6 +9,7 @@
 #include "frame_source.hpp"
 #include "json_report.hpp"
 #include "markdown_report.hpp"
+#include "stereo_setup.hpp"
 #include "summary_table.hpp"
 #include "tool_error.hpp"
 
@@ -30,12 +31,17 @@ int run(int argc, char** argv) {
   const AgreeOptions& options = *parsed;
 
   const std::unique_ptr<FrameSource> source = open_frame_source(options);
-  const std::unique_ptr<FeatureSide> reference = options.against_dir.empty()
-                                                     ? make_backend_side(options.reference, options.config, options.lapping)
-                                                     : make_dump_side(options.against_dir);
-  const std::unique_ptr<FeatureSide> candidate = make_backend_side(options.candidate, options.config, options.lapping);
+  const StereoSetup stereo = resolve_stereo_setup(options);
+  if (!stereo.no_calibration.empty() && !options.quiet)
+    std::cerr << "orbgpu-agree: warning: stereo matches not compared, no stereo calibration: " << stereo.no_calibration
+              << " (give --fx and --bf)\n";
+  const std::unique_ptr<FeatureSide> reference =
+      options.against_dir.empty() ? make_backend_side(options.reference, options.config, options.lapping, stereo.calibration)
+                                  : make_dump_side(options.against_dir);
+  const std::unique_ptr<FeatureSide> candidate =
+      make_backend_side(options.candidate, options.config, options.lapping, stereo.calibration);
 
-  const ComparisonRun result = run_comparison(*source, *reference, *candidate, options);
+  const ComparisonRun result = run_comparison(*source, *reference, *candidate, options, stereo);
   if (result.accumulator.frames().empty()) {
     const std::string why = first_skip_reasons(result.accumulator);
     usage_error("no frame could be compared" + (why.empty() ? std::string(" (no frames)") : ": " + why));
@@ -45,9 +51,7 @@ int run(int argc, char** argv) {
   if (!options.json_path.empty()) write_json_report(options.json_path, result, options);
   if (!options.out_dir.empty()) write_report_dir(options.out_dir, result, options);
 
-  if (options.require_percent &&
-      result.accumulator.total().identical_row_rate() * 100.0 < *options.require_percent)
-    return kExitBelowRequired;
+  if (options.require_percent && !meets_requirement(result, *options.require_percent)) return kExitBelowRequired;
   return kExitSuccess;
 }
 

@@ -9,6 +9,7 @@
 
 #include "figures.hpp"
 #include "percent_text.hpp"
+#include "stereo_text.hpp"
 #include "tool_error.hpp"
 
 namespace orbgpu::agree {
@@ -96,6 +97,37 @@ void frames_table(std::ostringstream& out, const std::vector<FrameRecord>& frame
   out << "\n";
 }
 
+void stereo_section(std::ostringstream& out, const ComparisonRun& run) {
+  out << "## Stereo matches\n\n";
+  if (!run.stereo) {
+    out << "Not compared: " << run.stereo_not_compared << ".\n\n";
+    return;
+  }
+  const StereoComparison& stereo = *run.stereo;
+  const StereoAgreement& t = stereo.totals.total();
+  out << "Both sides ran ORB-SLAM3's stereo matching (`extract_stereo`, lapping {0, 0}) on every pair with "
+      << stereo_calibration_text(stereo) << "; entry i of a pair is left keypoint i's `u_right` and `depth`, "
+         "identical when both floats are bitwise equal.\n\n";
+  out << "| Figure | This run |\n|---|---:|\n";
+  out << "| Pairs compared / not compared | " << stereo.totals.pairs().size() << " / " << stereo.totals.skipped().size()
+      << " |\n";
+  out << "| Left keypoints (reference / candidate) | " << t.reference_count << " / " << t.candidate_count << " |\n";
+  out << "| Matched (reference / candidate / both) | " << t.reference_matched << " / " << t.candidate_matched << " / "
+      << t.both_matched << " |\n";
+  out << "| **Identical entries** | **" << t.identical_entries << " of " << t.compared << " ("
+      << percent_text(t.identical_rate()) << ")** |\n\n";
+  if (!t.mismatches.empty()) {
+    out << t.mismatch_count << " differing entries in all; the first " << t.mismatches.size() << ":\n\n"
+        << "| Pair | Left keypoint | Reference | Candidate |\n|---|---:|---|---|\n";
+    for (const StereoMismatch& m : t.mismatches)
+      out << "| " << m.frame << " | " << m.index << " | " << stereo_entry_text(m.reference) << " | "
+          << stereo_entry_text(m.candidate) << " |\n";
+    out << "\n";
+  }
+  for (const SkippedStereoPair& s : stereo.totals.skipped()) out << "- Not compared: `" << s.name << "`: " << s.reason << "\n";
+  if (!stereo.totals.skipped().empty()) out << "\n";
+}
+
 }  // namespace
 
 std::string markdown_report(const ComparisonRun& run, const AgreeOptions& options, bool with_figures) {
@@ -108,12 +140,12 @@ std::string markdown_report(const ComparisonRun& run, const AgreeOptions& option
   out << "- Extractor: " << config_text(options) << "\n";
   out << "- Frames: " << run.accumulator.frames().size() << " compared, " << run.accumulator.skipped().size()
       << " skipped\n";
-  out << "- Result: **" << (t.identical() ? "bit-identical" : "outputs differ") << "**";
+  out << "- Result: **" << (all_identical(run) ? "bit-identical" : "outputs differ") << "**";
   if (options.require_percent) {
     char required[32];
     std::snprintf(required, sizeof required, "%g%%", *options.require_percent);
-    out << " (required exact agreement " << required << ": "
-        << (t.identical_row_rate() * 100.0 >= *options.require_percent ? "met" : "**not met**") << ")";
+    out << " (required exact agreement" << (run.stereo ? " and stereo match identity " : " ") << required << ": "
+        << (meets_requirement(run, *options.require_percent) ? "met" : "**not met**") << ")";
   }
   out << "\n";
   if (run.size_warning) out << "- Warning: " << *run.size_warning << "\n";
@@ -121,6 +153,7 @@ std::string markdown_report(const ComparisonRun& run, const AgreeOptions& option
   figures_table(out, t);
   out << "Keypoint figures divide by the larger keypoint count of each frame, descriptor figures by the number of "
          "position-matched keypoints; totals add the counts of all frames. Floats are compared bitwise.\n\n";
+  if (run.stereo || !run.stereo_not_compared.empty()) stereo_section(out, run);
   out << "## Per frame\n\n";
   if (with_figures) {
     out << "![Per-frame agreement](agreement.png)\n\n";

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "percent_text.hpp"
+#include "stereo_text.hpp"
 
 namespace orbgpu::agree {
 namespace {
@@ -49,6 +50,14 @@ std::string summary_table(const ComparisonRun& run, const AgreeOptions& options)
              percent_text(PublishedAgreement::identical_descriptors, 1));
   out << row("exact agreement (identical rows)", percent_text(t.identical_row_rate()));
   out << row("mismatches", std::to_string(t.mismatch_count));
+  if (run.stereo) {
+    const StereoAgreement& s = run.stereo->totals.total();
+    out << "\n  stereo matches: " << stereo_figures_text(s) << "\n";
+    out << "  stereo pairs: " << run.stereo->totals.pairs().size() << " compared, "
+        << run.stereo->totals.skipped().size() << " skipped; " << stereo_calibration_text(*run.stereo) << "\n";
+  } else if (!run.stereo_not_compared.empty()) {
+    out << "\n  stereo matches: not compared (" << run.stereo_not_compared << ")\n";
+  }
 
   out << "\n  per octave     ref    cand   exact(set)   position   bits        identical desc\n";
   for (size_t o = 0; o < t.per_octave.size(); ++o) {
@@ -77,13 +86,23 @@ std::string summary_table(const ComparisonRun& run, const AgreeOptions& options)
       out << "\n";
     }
   }
+  if (run.stereo && !run.stereo->totals.total().mismatches.empty()) {
+    out << "\n  first stereo mismatches (pair left-index: reference | candidate)\n";
+    for (const StereoMismatch& m : run.stereo->totals.total().mismatches)
+      out << "  " << m.frame << " " << m.index << ": " << stereo_entry_text(m.reference) << " | "
+          << stereo_entry_text(m.candidate) << "\n";
+  }
   if (!run.accumulator.skipped().empty()) {
     out << "\n  skipped frames\n";
     for (const SkippedFrame& s : run.accumulator.skipped()) out << "  " << s.name << ": " << s.reason << "\n";
   }
-  out << "\n  result: " << (t.identical() ? "bit-identical" : "outputs differ");
+  if (run.stereo && !run.stereo->totals.skipped().empty()) {
+    out << "\n  stereo pairs not compared\n";
+    for (const SkippedStereoPair& s : run.stereo->totals.skipped()) out << "  " << s.name << ": " << s.reason << "\n";
+  }
+  out << "\n  result: " << (all_identical(run) ? "bit-identical" : "outputs differ");
   if (options.require_percent) {
-    const bool met = t.identical_row_rate() * 100.0 >= *options.require_percent;
+    const bool met = meets_requirement(run, *options.require_percent);
     char required[32];
     std::snprintf(required, sizeof required, "%g%%", *options.require_percent);
     out << " (required " << required << ": " << (met ? "met" : "NOT met") << ")";
