@@ -8,6 +8,7 @@
 #include "orbgpu/slam/keyframe.hpp"
 #include "orbgpu/slam/map_point.hpp"
 #include "orbgpu/slam/pose_optimizer.hpp"
+#include "reprojection_cost.hpp"
 
 namespace orbgpu::slam {
 

@@ -7,7 +7,7 @@
 #include <ceres/ceres.h>
 
 #include "orbgpu/slam/map_point.hpp"
-#include "orbgpu/slam/reprojection_cost.hpp"
+#include "reprojection_cost.hpp"
 
 namespace orbgpu::slam {
 

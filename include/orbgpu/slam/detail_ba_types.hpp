@@ -2,7 +2,6 @@
 // The copied state of a local bundle adjustment (internal to LocalBundleAdjustment).
 #include <array>
 
-#include "orbgpu/slam/reprojection_cost.hpp"
 #include "orbgpu/slam/rigid.hpp"
 
 namespace orbgpu::slam {
@@ -11,6 +10,13 @@ class MapPoint;
 }  // namespace orbgpu::slam
 
 namespace orbgpu::slam::detail {
+
+// One keypoint observation with the camera it was seen by.
+struct Observation {
+  double u = 0, v = 0, ur = -1;  // ur < 0: monocular
+  double sqrt_info = 1;          // 1 / sigma of the keypoint's octave
+  double fx = 0, fy = 0, cx = 0, cy = 0, bf = 0;
+};
 
 struct BaKeyFrame {
   KeyFrame* kf;

@@ -4,13 +4,9 @@
 // p_c = exp(w) (R0 X + t0) + d. Templated for Ceres' automatic differentiation.
 #include <ceres/rotation.h>
 
-namespace orbgpu::slam::detail {
+#include "orbgpu/slam/detail_ba_types.hpp"
 
-struct Observation {
-  double u = 0, v = 0, ur = -1;  // ur < 0: monocular
-  double sqrt_info = 1;          // 1 / sigma of the keypoint's octave
-  double fx = 0, fy = 0, cx = 0, cy = 0, bf = 0;
-};
+namespace orbgpu::slam::detail {
 
 template <class T>
 void residuals(const Observation& o, const T* p_cam_before_update, const T* pose, T* r, bool stereo) {
