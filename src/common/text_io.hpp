@@ -29,6 +29,15 @@ inline cv::FileStorage open_orbslam3_settings(const std::string& path) {
     throw std::runtime_error("cannot parse ORB-SLAM3 settings '" + path + "': " + e.what());
   }
   if (!fs.isOpened()) throw std::runtime_error("cannot open ORB-SLAM3 settings '" + path + "'");
+  // A lookup walks the file's documents until one has the key, and OpenCV asserts (throws
+  // cv::Exception) on a document that is not a map. Looking up a key no file has walks them all
+  // once here, so that later lookups cannot throw that (found by fuzzing).
+  try {
+    (void)fs["\x01orbgpu: a key no settings file has"];
+  } catch (const cv::Exception&) {
+    throw std::runtime_error("cannot parse ORB-SLAM3 settings '" + path +
+                             "': its top level is not a map of settings");
+  }
   return fs;
 }
 

@@ -23,11 +23,15 @@ CameraCalibration read_camera_yaml(const std::filesystem::path& file) {
   const detail::SensorYaml yaml(file);
   CameraCalibration calibration;
   const std::vector<double> resolution = yaml.numbers("resolution", 2);
+  // Checked before converting: a double outside int's range (or NaN) converted to int is
+  // undefined behaviour (found by fuzzing).
+  for (const double side : resolution) {
+    if (!(side >= 1.0 && side < 2147483648.0)) {
+      throw DatasetError(file, 0, "resolution must be positive and below 2^31");
+    }
+  }
   calibration.width = static_cast<int>(resolution[0]);
   calibration.height = static_cast<int>(resolution[1]);
-  if (calibration.width <= 0 || calibration.height <= 0) {
-    throw DatasetError(file, 0, "resolution must be positive");
-  }
   const std::vector<double> intrinsics = yaml.numbers("intrinsics", 4);
   calibration.fx = intrinsics[0];
   calibration.fy = intrinsics[1];

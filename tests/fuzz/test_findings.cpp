@@ -108,6 +108,34 @@ TEST(ConfigFindings, FeaturesPerLevelMayExceedNfeaturesAsInOrbSlam3) {
   EXPECT_EQ(tables.features_per_level, (std::vector<int>{1000, 167, 28, 5, 1, 0}));
 }
 
+// orbslam3_settings finding_top_level_sequence: a settings file whose top level is a YAML
+// sequence made cv::FileStorage's lookup throw cv::Exception (an assertion) out of
+// load_orbslam3_settings, which documents std::runtime_error for unreadable files.
+TEST(ConfigFindings, SettingsWhoseTopLevelIsNotAMapAreARuntimeError) {
+  for (const char* text : {"%YAML:1.0\n- 1\n- 2\n", "%YAML:1.0\n-\n"}) {
+    const std::filesystem::path file = ScratchDir::write("sequence.yaml", text);
+    const std::string message =
+        message_of<std::runtime_error>([&] { load_orbslam3_settings(file.string()); });
+    EXPECT_TRUE(contains(message, "its top level is not a map of settings")) << text << message;
+  }
+}
+
+// sensor_yaml finding_resolution_beyond_int: read_camera_yaml converted the resolution to int
+// before checking it; 7.8e69 is undefined behaviour there.
+TEST(SensorFindings, ResolutionBeyondIntIsADatasetError) {
+  const std::string intrinsics = "intrinsics: [458.654, 457.296, 367.215, 248.375]\n";
+  for (const char* resolution : {"[7.8e69, 480]", "[752, -1e30]", "[752, nan]", "[0.5, 480]"}) {
+    const std::filesystem::path file = ScratchDir::write(
+        "sensor.yaml", std::string("resolution: ") + resolution + "\n" + intrinsics);
+    const std::string message = message_of<io::DatasetError>([&] { io::read_camera_yaml(file); });
+    EXPECT_TRUE(contains(message, "resolution must be positive and below 2^31"))
+        << resolution << ": " << message;
+  }
+  const std::filesystem::path file =
+      ScratchDir::write("sensor.yaml", "resolution: [752, 480]\n" + intrinsics);
+  EXPECT_EQ(io::read_camera_yaml(file).width, 752);
+}
+
 // trajectory_file finding_nanoseconds_equal_in_seconds (found reviewing what the harness
 // requires): two nanosecond stamps one double apart, strictly increasing as read, divide to the
 // same number of seconds, and Trajectory::timestamps promises strictly increasing seconds.
