@@ -23,8 +23,12 @@ SlamConfig load_slam_settings(const std::string& path, SlamConfig defaults) {
     throw std::runtime_error("cannot parse settings file " + path + ": " + e.what());
   }
   if (!fs.isOpened()) throw std::runtime_error("cannot read settings file " + path);
-  if (!read_number(fs, "Stereo.ThDepth", defaults.th_depth_baselines)) read_number(fs, "ThDepth", defaults.th_depth_baselines);
-  if (!read_number(fs, "Camera.fps", defaults.fps)) read_number(fs, "Camera1.fps", defaults.fps);
+  try {
+    if (!read_number(fs, "Stereo.ThDepth", defaults.th_depth_baselines)) read_number(fs, "ThDepth", defaults.th_depth_baselines);
+    if (!read_number(fs, "Camera.fps", defaults.fps)) read_number(fs, "Camera1.fps", defaults.fps);
+  } catch (const cv::Exception& e) {  // e.g. a top level that is not a map
+    throw std::runtime_error("cannot read settings file " + path + ": " + e.what());
+  }
   if (!(defaults.th_depth_baselines > 0)) throw std::invalid_argument(path + ": ThDepth must be positive");
   if (!(defaults.fps > 0)) throw std::invalid_argument(path + ": Camera.fps must be positive");
   return defaults;
