@@ -26,3 +26,23 @@ mkdir -p "$out/samples" "$out/dumps"
 for f in box.png graf1.png left01.jpg; do cp "/usr/share/doc/opencv-doc/examples/data/$f" "$out/samples/"; done
 backend=reference
 "$bin/orbgpu-extract" "$out/samples" --dump-dir "$out/dumps" --backend "$backend" --lapping 0 0
+if [ -x "$bin/orbgpu-slam" ] && [ -x "$bin/orbgpu-eval" ]; then
+  # Stereo SLAM on the same sequence with two backends, in the deterministic sequential mode:
+  # bit-identical features must give byte-identical trajectories; then their error against the
+  # ground truth in one table.
+  slam_backend=portable
+  if command -v nvidia-smi >/dev/null 2>&1 && nvidia-smi >/dev/null 2>&1; then
+    slam_backend=cuda
+  fi
+  echo "== orbgpu-slam (reference and $slam_backend backends, --sequential) on the sequence"
+  "$bin/orbgpu-slam" "$seq" --out "$out/slam-reference" --sequential --backend reference --quiet
+  "$bin/orbgpu-slam" "$seq" --out "$out/slam-$slam_backend" --sequential --backend "$slam_backend" --quiet
+  if cmp -s "$out/slam-reference/CameraTrajectory.txt" "$out/slam-$slam_backend/CameraTrajectory.txt"; then
+    echo "   trajectories byte-identical (reference vs $slam_backend)"
+  else
+    echo "   trajectories DIFFER (reference vs $slam_backend)"
+    exit 1
+  fi
+  "$bin/orbgpu-eval" "$seq" "$out/slam-reference/CameraTrajectory.txt" \
+    "$out/slam-$slam_backend/CameraTrajectory.txt" --body-frame --json "$out/slam-eval.json"
+fi
