@@ -2,6 +2,9 @@
 # Builds the libFuzzer harnesses of tests/fuzz (clang, ASan + UBSan, own build folder) and runs
 # each for a bounded time on a copy of its seed corpus.
 #   scripts/fuzz.sh [SECONDS] [HARNESS...]       (default: 60 seconds each, every harness)
+#   scripts/fuzz.sh ci                          (CI: a fixed number of runs per harness, seed 1)
+# "ci" is deterministic: the same seed, run count and seed corpus give the same inputs on every
+# machine, so CI fails only where the code changed; open-ended searching is the timed mode's job.
 # Environment: ORBGPU_FUZZ_BUILD (default build-fuzz), ORBGPU_FUZZ_WORK (working corpora and
 # crash files; default <build>/work), ORBGPU_FUZZ_JOBS (build jobs, default nproc).
 # Exits non-zero when a harness finds a crash; the input is kept in <work>/<harness>/crashes.
@@ -11,6 +14,10 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
 shift || true
+# Runs per harness in ci mode: about 60 s each on the 2-core development VM.
+declare -A ci_runs=([pgm_reader]=200000 [image_loader]=200000 [euroc_csv]=180000 [sensor_yaml]=220000
+                    [orbslam3_settings]=200000 [golden_dump]=4000000 [extractor_agreement]=2000
+                    [trajectory_file]=280000)
 build=${ORBGPU_FUZZ_BUILD:-$here/build-fuzz}
 work=${ORBGPU_FUZZ_WORK:-$build/work}
 jobs=${ORBGPU_FUZZ_JOBS:-$(nproc)}
@@ -35,9 +42,15 @@ for h in "${harnesses[@]}"; do
   corpus="$work/$h/corpus"
   crashes="$work/$h/crashes"
   mkdir -p "$corpus" "$crashes"
-  echo "== fuzz_$h: ${seconds}s"
+  if [ "$seconds" = ci ]; then
+    budget=(-runs="${ci_runs[$h]}" -seed=1)
+    echo "== fuzz_$h: ${ci_runs[$h]} runs, seed 1"
+  else
+    budget=(-max_total_time="$seconds")
+    echo "== fuzz_$h: ${seconds}s"
+  fi
   # -rss_limit_mb: a harness that needs more than 2 GiB for a small input is a finding too.
-  if ! "$build/tests/fuzz/fuzz_$h" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 \
+  if ! "$build/tests/fuzz/fuzz_$h" "${budget[@]}" -timeout=30 -rss_limit_mb=2048 \
       -artifact_prefix="$crashes/" -print_final_stats=1 "$corpus" \
       "$here/tests/fuzz/corpus/$h" 2>"$work/$h/last.log"; then
     tail -n 60 "$work/$h/last.log"
