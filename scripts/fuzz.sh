@@ -3,13 +3,10 @@
 # each for a bounded time on a copy of its seed corpus.
 #   scripts/fuzz.sh [SECONDS] [HARNESS...]       (default: 60 seconds each, every harness)
 #   scripts/fuzz.sh ci                          (CI: a fixed number of runs per harness, seed 1)
-# "ci" is deterministic: the same seed, run count and seed corpus give the same inputs on every
-# machine, so CI fails only where the code changed; open-ended searching is the timed mode's job.
-# Environment: ORBGPU_FUZZ_BUILD (default build-fuzz), ORBGPU_FUZZ_WORK (working corpora and
-# crash files; default <build>/work), ORBGPU_FUZZ_JOBS (build jobs, default nproc).
-# Exits non-zero when a harness finds a crash; the input is kept in <work>/<harness>/crashes.
-# A finding becomes a regression test: copy the input to tests/fuzz/corpus/<harness>/finding_*
-# and add a GoogleTest case (tests/fuzz/README.md).
+# "ci" replaces the clock by a fixed seed and run count on the seed corpus, so a CI run tries
+# (nearly) the same inputs every time: it fails where the code changed, not on a lucky search.
+# Not exactly: coverage feedback can differ a little between runs where the code under test
+# uses threads (OpenCV's in the extractor harness). Open-ended searching is the timed mode's job.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
