@@ -14,13 +14,9 @@ class BackendImpl {
   virtual ~BackendImpl() = default;
   // Inputs are already validated (non-empty CV_8UC1, at least kMinImageSide per side).
   virtual Features extract(const cv::Mat& gray, LappingArea lapping) = 0;
+  // Both images of a pair; afterwards pyramid() shows the left one, stereo_pyramid() either.
   virtual StereoFeatures extract_stereo(const cv::Mat& left, const cv::Mat& right,
-                                        LappingArea left_lapping, LappingArea right_lapping) {
-    StereoFeatures out;
-    out.right = extract(right, right_lapping);
-    out.left = extract(left, left_lapping);  // last, so pyramid() shows the left image
-    return out;
-  }
+                                        LappingArea left_lapping, LappingArea right_lapping) = 0;
   // A rectified pair with lapping {0, 0} on both images, then stereo matching. Both images are
   // validated and of equal size, the calibration is valid.
   virtual StereoFeatures extract_stereo(const cv::Mat& left, const cv::Mat& right,
