@@ -1,5 +1,7 @@
 #include <algorithm>
+#include <array>
 #include <cctype>
+#include <cstring>
 #include <fstream>
 
 #include "orbgpu/io/euroc.hpp"
@@ -24,6 +26,30 @@ bool is_ascii_pgm(const std::filesystem::path& file) {
   return in.read(magic, 2) && magic[0] == 'P' && magic[1] == '2';
 }
 
+#ifdef ORBGPU_IO_IMAGE_CODECS
+// cv::imread hands a file to the first registered decoder whose signature matches, and some of
+// OpenCV's decoders are not safe on hostile input: Debian's DICOM decoder (GDCM) aborts the
+// process on a malformed file ("DICM" at byte 128). So only files that start with the signature
+// of a format OpenCV tries before DICOM reach imread. Each test below is at least as strict as
+// OpenCV's own check for that format, so imread picks the decoder the test names.
+bool has_supported_image_signature(const std::filesystem::path& file) {
+  std::array<unsigned char, 8> head{};
+  std::ifstream in(file, std::ios::binary);
+  in.read(reinterpret_cast<char*>(head.data()), head.size());
+  const std::size_t n = static_cast<std::size_t>(in.gcount());
+  const auto starts_with = [&](const char* magic, std::size_t length) {
+    return n >= length && std::memcmp(head.data(), magic, length) == 0;
+  };
+  const bool png = starts_with("\x89PNG\r\n\x1a\n", 8);
+  const bool jpeg = starts_with("\xff\xd8\xff", 3);
+  const bool bmp = starts_with("BM", 2);
+  const bool tiff = starts_with("II\x2a\x00", 4) || starts_with("MM\x00\x2a", 4);
+  const bool pnm = n >= 3 && head[0] == 'P' && head[1] >= '1' && head[1] <= '6' &&
+                   std::isspace(head[2]) != 0;
+  return png || jpeg || bmp || tiff || pnm;
+}
+#endif
+
 }  // namespace
 
 cv::Mat load_gray_image(const std::filesystem::path& file) {
@@ -35,6 +61,9 @@ cv::Mat load_gray_image(const std::filesystem::path& file) {
   // PGM through the same reader as codec-free builds, except ASCII PGM (P2), which OpenCV reads
   // like every other format.
   if (has_pgm_extension(file) && !is_ascii_pgm(file)) return read_pgm(file);
+  if (!has_supported_image_signature(file)) {
+    throw DatasetError(file, 0, "not a PNG, JPEG, BMP, TIFF or PNM image (by its first bytes)");
+  }
   cv::Mat image;
   try {
     image = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);

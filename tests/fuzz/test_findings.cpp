@@ -156,5 +156,29 @@ TEST(TrajectoryFindings, NanosecondStampsThatCollapseInSecondsAreRejected) {
   EXPECT_LT(ok.trajectory.timestamps[0], ok.trajectory.timestamps[1]);
 }
 
+// image_loader finding_dicom_signature_aborts: a file named .png whose byte 128 starts "DICM" went
+// to cv::imread, which chose Debian's DICOM decoder (GDCM); on this malformed file GDCM failed an
+// assert() and aborted the process. Only files with the signature of a format OpenCV tries before
+// DICOM reach imread now.
+TEST(ImageFindings, ADicomPreambleIsRefusedBeforeAnyDecoderSeesIt) {
+  std::string bytes(128, '\xff');
+  bytes += "DICM\n5";
+  for (const char* name : {"frame.png", "frame", "frame.jpg"}) {
+    const std::filesystem::path file = ScratchDir::write(name, bytes);
+    const std::string message = message_of<io::DatasetError>([&] { io::load_gray_image(file); });
+    EXPECT_TRUE(contains(message, file.string())) << name << ": " << message;
+  }
+}
+
+TEST(ImageFindings, ASignatureAloneDoesNotMakeAnImage) {
+  for (const char* head : {"\x89PNG\r\n\x1a\n", "\xff\xd8\xff", "BM", "II\x2a", "P5 "}) {
+    std::string bytes(head);
+    if (bytes == "II*") bytes.push_back('\0');
+    bytes += std::string(200, 'j');
+    const std::filesystem::path file = ScratchDir::write("frame.png", bytes);
+    EXPECT_THROW(io::load_gray_image(file), io::DatasetError) << head;
+  }
+}
+
 }  // namespace
 }  // namespace orbgpu::fuzz

@@ -140,7 +140,8 @@ std::vector<GroundTruthState> read_ground_truth_csv(const std::filesystem::path&
 CameraCalibration read_camera_yaml(const std::filesystem::path& yaml);
 ImuCalibration read_imu_yaml(const std::filesystem::path& yaml);
 /// Decodes an 8-bit grayscale image (color images are converted); throws DatasetError if
-/// missing or corrupt. PGM is always read; other formats need ORBGPU_IMAGE_CODECS=ON.
+/// missing, corrupt or of another format. PGM is always read; PNG, JPEG, BMP, TIFF and the other
+/// PNM kinds need ORBGPU_IMAGE_CODECS=ON. The format is told by the file's first bytes.
 cv::Mat load_gray_image(const std::filesystem::path& file);
 /// Decodes a binary 8-bit PGM (P5, header comments allowed); throws DatasetError otherwise.
 cv::Mat read_pgm(const std::filesystem::path& file);
