@@ -24,7 +24,7 @@ cmake -S "$here" -B "$build" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang
   -DORBGPU_BUILD_SYNTH=OFF >/dev/null
 # The test programs of the CPU suite; orbgpu_slam_tests (Ceres-based SLAM back end) is left out.
 targets=(orbgpu_tests orbgpu_stage_tests orbgpu_orbslam3_tests orbgpu_fuzz_regression_tests
-         orbgpu_threading_tests orbgpu_soak)
+         orbgpu_threading_tests orbgpu_soak orbgpu_cuda_host_tests)
 available=$(cmake --build "$build" --target help)
 for optional in orbgpu_stereo_tests orbgpu_agree_tests orbgpu_eval_tests; do
   if grep -q "\.\.\. $optional\$" <<<"$available"; then targets+=("$optional"); fi
@@ -36,9 +36,10 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 cd "$build"
 # Golden comparisons: the same code on ~90 images x 4 settings x 2 backends takes 20 CPU minutes
 # under the sanitizers; a subset keeps the small and odd sizes (tmpl.png is the image ORB-SLAM3
-# crashes on, gradient and mask have few corners) and one stereo pair. Everything else runs.
-golden='^(All/GoldenDump|All/AdapterMonoGolden|Pairs/AdapterStereoGolden)'
-subset='_(tmpl|gradient|mask|box|notes|left01|aloeL|left01_right01)( |$)'
+# crashes on, gradient and mask have few corners) and one stereo pair; the Cuda kernels on the
+# host executor (tests/cuda_host) likewise, in every thread order. Everything else runs.
+golden='^(All/GoldenDump|All/AdapterMonoGolden|Pairs/AdapterStereoGolden|All/HostKernelGolden|AllGoldens/HostKernelStereoGolden)'
+subset='_(tmpl|gradient|mask|box|notes|left01|aloeL|left01_right01|aloe_752)(_forward|_reverse|_sequential_octree)?( |$)'
 # Left out as well: the package tests (AdapterInstalledPackage, label package) build consumer
 # projects with the default compiler (packaging checks, not memory), and the placeholders of test
 # programs not built above (<target>_NOT_BUILT).

@@ -7,6 +7,12 @@ set(ORBGPU_SOURCES
   common/input_checks.cpp
   common/scale_tables.cpp
   cpu_reference/reference_primitives.cpp
+  # The Cuda backend's frame layout and its kernels on the host executor: built everywhere, so
+  # CI runs the kernels' logic without a GPU (src/cuda/host_kernel_pipeline.hpp).
+  cuda/frame_arena.cpp
+  cuda/frame_io.cpp
+  cuda/frame_plan.cpp
+  cuda/host_kernel_pipeline.cpp
   portable/portable_primitives.cpp
   portable/portable_stages.cpp
   stereo/match_stereo.cpp
@@ -17,8 +23,8 @@ set(ORBGPU_SOURCES
   stereo/stereo_inputs.cpp)
 
 if(ORBGPU_WITH_CUDA)
-  file(GLOB ORBGPU_CUDA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cuda/*.cu
-                                                 ${CMAKE_CURRENT_SOURCE_DIR}/cuda/*.cpp)
+  file(GLOB ORBGPU_CUDA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cuda/*.cu)
+  list(APPEND ORBGPU_CUDA_SOURCES cuda/cuda_backend.cpp cuda/cuda_extractor.cpp cuda/device_memory.cpp)
   list(APPEND ORBGPU_SOURCES ${ORBGPU_CUDA_SOURCES})
 endif()
 if(NOT ORBGPU_CUDA_SOURCES)

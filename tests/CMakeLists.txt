@@ -21,8 +21,9 @@ set(ORBGPU_TEST_IMAGE_DIR /usr/share/doc/opencv-doc/examples/data CACHE PATH
     "Folder with the opencv-doc sample images the golden dumps were made from")
 
 add_library(orbgpu_test_support STATIC support/test_images.cpp support/golden.cpp
-            support/stereo_golden.cpp)
-target_include_directories(orbgpu_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+            support/stereo_golden.cpp support/pipeline_stages.cpp)
+target_include_directories(orbgpu_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                           PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orbgpu_test_support PUBLIC orbgpu orbgpu_io GTest::gtest)
 target_compile_definitions(orbgpu_test_support PUBLIC
   ORBGPU_GOLDEN_DIR="${ORBGPU_GOLDEN_DIR}"
@@ -52,7 +53,7 @@ endif()
 if(ORBGPU_WITH_CUDA AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cuda/CMakeLists.txt)
   add_subdirectory(cuda)
 endif()
-set(ORBGPU_TEST_SUBDIRS tools adapter agree stereo fuzz threading soak eval slam)
+set(ORBGPU_TEST_SUBDIRS cuda_host tools adapter agree stereo fuzz threading soak eval slam)
 if(ORBGPU_BUILD_SYNTH)
   list(APPEND ORBGPU_TEST_SUBDIRS synth datasets)
 endif()

@@ -7,12 +7,12 @@
 #include <string>
 #include <stdexcept>
 
+#include "../common/exclusive_use.hpp"
 #include "../common/input_checks.hpp"
-#include "../portable/portable_stages.hpp"
 #include "cuda_resources.hpp"
-#include "device_frame.hpp"
-#include "frame_plan.hpp"
-#include "orbgpu/arith/stereo.hpp"
+#include "frame_arena.hpp"
+#include "frame_io.hpp"
+#include "launchers.hpp"
 #include "stage_profile.hpp"
 
 namespace orbgpu {
@@ -36,7 +36,6 @@ class CudaExtractor::Impl {
     side_stream_ = std::make_unique<cuda::Stream>();
     blur_ready_ = std::make_unique<cuda::Event>();
     blur_done_ = std::make_unique<cuda::Event>();
-    cuda::upload_brief_pattern();
   }
 
   ~Impl() {
@@ -50,23 +49,13 @@ class CudaExtractor::Impl {
     std::vector<cv::Size> sizes;
     for (const cv::Mat& m : images) sizes.push_back(m.size());
     ensure_plan(sizes);
-    std::uint8_t* staging = staging_.get();
-    write_params(staging, laps, calibration);
+    cuda::write_frame_input(plan_, cuda::frame_params(laps, calibration), images, staging_.get());
     matching_ = calibration != nullptr;
-    for (int i = 0; i < plan_.images; ++i) {
-      const cuda::DeviceLevel& d = plan_.level(i, 0);
-      const cv::Mat& m = images[i];
-      std::uint8_t* dst = staging + d.pixels;
-      if (m.isContinuous()) {
-        std::memcpy(dst, m.data, static_cast<size_t>(d.w) * d.h);
-      } else {
-        for (int y = 0; y < d.h; ++y) std::memcpy(dst + static_cast<size_t>(y) * d.w, m.ptr(y), d.w);
-      }
-      last_input_[i] = m;
-    }
-    ORBGPU_CUDA_CHECK(cudaMemcpyAsync(image_arena_.get(), staging, plan_.input_bytes,
+    for (int i = 0; i < plan_.images; ++i) last_input_[i] = images[i];
+    ORBGPU_CUDA_CHECK(cudaMemcpyAsync(arena_.get() + arena_layout_.image, staging_.get(), plan_.input_bytes,
                                       cudaMemcpyHostToDevice, stream()));
     graph_.launch(stream());
+    pyramid_downloaded_ = false;
     pending_ = stereo ? Pending::Stereo : Pending::Mono;
   }
 
@@ -81,15 +70,18 @@ class CudaExtractor::Impl {
       throw std::invalid_argument("orbgpu: DeviceImage pitch is smaller than its width");
     begin_submission();
     ensure_plan({cv::Size(image.width, image.height)});
-    write_params(staging_.get(), {lap}, nullptr);
+    const cuda::FrameParams params = cuda::frame_params({lap}, nullptr);
+    std::memcpy(staging_.get(), &params, sizeof params);
     matching_ = false;
     const cuda::DeviceLevel& d = plan_.level(0, 0);
-    ORBGPU_CUDA_CHECK(cudaMemcpyAsync(image_arena_.get(), staging_.get(), cuda::kParamsBytes,
-                                      cudaMemcpyHostToDevice, stream()));
-    ORBGPU_CUDA_CHECK(cudaMemcpy2DAsync(image_arena_.get() + d.pixels, d.w, image.data, image.pitch,
+    std::uint8_t* image_arena = arena_.get() + arena_layout_.image;
+    ORBGPU_CUDA_CHECK(cudaMemcpyAsync(image_arena, staging_.get(), cuda::kParamsBytes, cudaMemcpyHostToDevice,
+                                      stream()));
+    ORBGPU_CUDA_CHECK(cudaMemcpy2DAsync(image_arena + d.pixels, d.w, image.data, image.pitch,
                                         d.w, d.h, cudaMemcpyDeviceToDevice, stream()));
     last_input_[0] = cv::Mat();
     graph_.launch(stream());
+    pyramid_downloaded_ = false;
     pending_ = Pending::Mono;
   }
 
@@ -101,21 +93,20 @@ class CudaExtractor::Impl {
     pending_ = Pending::None;
     ORBGPU_CUDA_CHECK(cudaStreamSynchronize(stream()));
     std::vector<Features> out;
-    for (int i = 0; i < plan_.images; ++i) out.push_back(parse(i));
+    for (int i = 0; i < plan_.images; ++i) out.push_back(cuda::read_features(plan_, output_host_.get(), i));
     return out;
+  }
+
+  StereoFeatures collect_stereo() {
+    std::vector<Features> f = collect(true);
+    return StereoFeatures{std::move(f[0]), std::move(f[1]), matches()};
   }
 
   // The stereo matches of the last collected pair (empty unless it was submitted with a
   // calibration, and when the left image has no keypoints).
   StereoMatches matches() const {
-    StereoMatches m;
-    if (!matching_) return m;
-    const std::uint8_t* base = output_host_.get();
-    const int n = reinterpret_cast<const cuda::OutHeader*>(base + plan_.out_header[0])->count;
-    const auto* values = reinterpret_cast<const float*>(base + plan_.out_stereo);
-    m.u_right.assign(values, values + n);
-    m.depth.assign(values + plan_.stereo_capacity, values + plan_.stereo_capacity + n);
-    return m;
+    if (!matching_) return {};
+    return cuda::read_matches(plan_, output_host_.get());
   }
 
   bool pending() const { return pending_ != Pending::None; }
@@ -123,25 +114,15 @@ class CudaExtractor::Impl {
   std::vector<cv::Mat> pyramid(int image) const {
     if (!have_plan_) return {};
     if (image < 0 || image >= plan_.images) throw std::out_of_range("orbgpu: no such image in the last frame");
-    ORBGPU_CUDA_CHECK(cudaSetDevice(device_));
-    constexpr int pad = arith::kEdgeThreshold;
-    std::vector<cv::Mat> padded(plan_.nlevels), levels(plan_.nlevels);
-    for (int l = 0; l < plan_.nlevels; ++l) {
-      const cuda::DeviceLevel& d = plan_.level(image, l);
-      padded[l].create(d.h + 2 * pad, d.w + 2 * pad, CV_8UC1);
-      levels[l] = padded[l](cv::Rect(pad, pad, d.w, d.h));
-      if (d.w == 0 || d.h == 0) continue;
-      ORBGPU_CUDA_CHECK(cudaMemcpy2DAsync(levels[l].data, levels[l].step, image_arena_.get() + d.pixels,
-                                          d.w, d.w, d.h, cudaMemcpyDeviceToHost, stream()));
+    synchronize();
+    // One copy of the whole image arena per frame, into reused pinned memory; padding on the host.
+    if (!pyramid_downloaded_) {
+      ORBGPU_CUDA_CHECK(cudaMemcpyAsync(pyramid_host_.get(), arena_.get() + arena_layout_.image, plan_.image_bytes,
+                                        cudaMemcpyDeviceToHost, stream()));
+      ORBGPU_CUDA_CHECK(cudaStreamSynchronize(stream()));
+      pyramid_downloaded_ = true;
     }
-    ORBGPU_CUDA_CHECK(cudaStreamSynchronize(stream()));
-    for (int l = 0; l < plan_.nlevels; ++l) {
-      // Level 0 of a host ROI input takes the parent image's neighbours, as ORB-SLAM3 does.
-      const cv::Mat& input = last_input_[image];
-      const bool use_input = l == 0 && !input.empty() && input.size() == levels[0].size();
-      portable::make_border(use_input ? input : levels[l], padded[l], pad, l != 0 || !use_input);
-    }
-    return levels;
+    return cuda::read_pyramid(plan_, image, last_input_[image], pyramid_host_.get());
   }
 
   cudaStream_t stream() const { return stream_->get(); }
@@ -149,35 +130,27 @@ class CudaExtractor::Impl {
   const ExtractorConfig& config() const { return config_; }
 
   PipelineSnapshot snapshot() const {
-    PipelineSnapshot snap;
-    if (!have_plan_) return snap;
-    ORBGPU_CUDA_CHECK(cudaSetDevice(device_));
-    ORBGPU_CUDA_CHECK(cudaStreamSynchronize(stream()));
-    std::vector<int> counts(plan_.levels.size()), cell_counts(plan_.cells.size());
-    download(counts.data(), level_counts_.get(), counts.size());
-    download(cell_counts.data(), cell_counts_.get(), cell_counts.size());
-    for (int l = 0; l < plan_.nlevels; ++l) {
-      const cuda::DeviceLevel& d = plan_.level(0, l);
-      cv::Mat scores(d.h, d.w, CV_16S);
-      download(scores.ptr<std::int16_t>(), scores_.get() + d.scores, static_cast<size_t>(d.w) * d.h);
-      snap.scores.push_back(scores);
-      int n = 0;
-      for (int c = 0; c < d.n_cells; ++c) n += cell_counts[d.first_cell + c];
-      std::vector<arith::Candidate> cands(n), kps(counts[l]);
-      download(cands.data(), candidates_.get() + d.candidates, cands.size());
-      download(kps.data(), keypoints_.get() + d.keypoints, kps.size());
-      snap.candidates.push_back(std::move(cands));
-      snap.keypoints.push_back(std::move(kps));
-    }
-    return snap;
+    if (!have_plan_) return {};
+    synchronize();
+    return cuda::read_snapshot(plan_, arena_layout_, reader());
   }
+
+ // Held by every public call of CudaExtractor (docs/threading.md).
+  ExclusiveUse in_use{"orbgpu::CudaExtractor"};
 
  private:
   enum class Pending { None, Mono, Stereo };
 
-  template <class T>
-  static void download(T* dst, const T* src, size_t n) {
-    if (n > 0) ORBGPU_CUDA_CHECK(cudaMemcpy(dst, src, n * sizeof(T), cudaMemcpyDeviceToHost));
+  void synchronize() const {
+    ORBGPU_CUDA_CHECK(cudaSetDevice(device_));
+    ORBGPU_CUDA_CHECK(cudaStreamSynchronize(stream()));
+  }
+
+  cuda::ArenaReader reader() const {
+    return [this](void* destination, long long offset, long long bytes) {
+      ORBGPU_CUDA_CHECK(cudaMemcpy(destination, arena_.get() + offset, static_cast<size_t>(bytes),
+                                   cudaMemcpyDeviceToHost));
+    };
   }
 
   void begin_submission() {
@@ -186,131 +159,31 @@ class CudaExtractor::Impl {
     ORBGPU_CUDA_CHECK(cudaSetDevice(device_));
   }
 
-  void write_params(std::uint8_t* staging, const std::vector<LappingArea>& laps,
-                    const StereoCalibration* calibration) const {
-    cuda::FrameParams p{};
-    for (size_t i = 0; i < laps.size(); ++i) {
-      p.lap_begin[i] = laps[i].begin;
-      p.lap_end[i] = laps[i].end;
-    }
-    if (calibration) {
-      p.stereo_match = 1;
-      p.stereo_bf = calibration->bf;
-      p.stereo_max_d = arith::stereo_max_disparity(calibration->fx, calibration->bf);
-    }
-    std::memcpy(staging, &p, sizeof p);
-  }
-
   void ensure_plan(const std::vector<cv::Size>& sizes) {
     if (have_plan_ && plan_.sizes == sizes) return;
     // Any failure below leaves no half-built plan behind.
     have_plan_ = false;
     plan_ = cuda::make_frame_plan(scales_, sizes);
+    arena_layout_ = cuda::layout_frame_arena(plan_);
     allocate();
-    upload_tables();
     capture_graph();
     have_plan_ = true;
   }
 
-  template <class T>
-  static void grow(DeviceBuffer<T>& b, long long n) {
-    b.resize(static_cast<size_t>(n > 0 ? n : 1));
-  }
-
+  // One arena for the frame, its tables written once; the whole arena is defined bytes (the
+  // download copies whole output slots, also those no kernel writes in a frame), which keeps
+  // compute-sanitizer's initcheck clean at no per-frame cost.
   void allocate() {
     ORBGPU_CUDA_CHECK(cudaStreamSynchronize(stream()));
-    grow(levels_, static_cast<long long>(plan_.levels.size()));
-    grow(cells_, static_cast<long long>(plan_.cells.size()));
-    grow(xtaps_, static_cast<long long>(plan_.xtaps.size()));
-    grow(ytaps_, static_cast<long long>(plan_.ytaps.size()));
-    grow(image_arena_, plan_.image_bytes);
-    grow(blurred_, plan_.blurred_bytes);
-    grow(scores_, plan_.score_count);
-    grow(slots_, plan_.candidate_count);
-    grow(cell_counts_, static_cast<long long>(plan_.cells.size()));
-    grow(candidates_, plan_.candidate_count);
-    grow(nodes_, plan_.node_count);
-    grow(free_nodes_, plan_.node_count);
-    grow(keys_, plan_.candidate_count);
-    grow(scratch_, plan_.candidate_count);
-    grow(selected_, plan_.candidate_count);
-    grow(expand_, plan_.expansion_count);
-    grow(pending_list_, plan_.expansion_count);
-    grow(keypoints_, plan_.keypoint_count);
-    grow(pass_nodes_, plan_.pass_node_count);
-    grow(pass_ints_, plan_.pass_int_count);
-    grow(pass_best_, plan_.pass_best_count);
-    grow(level_counts_, static_cast<long long>(plan_.levels.size()));
-    grow(output_slots_, plan_.keypoint_count);
-    grow(output_, plan_.output_bytes);
-    grow(stereo_sads_, plan_.stereo_capacity);
-    grow(stereo_scales_, static_cast<long long>(plan_.stereo_scales.size()));
-    // The download copies whole output slots, also those no kernel writes in a frame; defined
-    // bytes there keep compute-sanitizer's initcheck clean at no per-frame cost.
-    ORBGPU_CUDA_CHECK(cudaMemset(output_.get(), 0, output_.size()));
+    arena_.resize(static_cast<size_t>(arena_layout_.bytes));
+    ORBGPU_CUDA_CHECK(cudaMemset(arena_.get(), 0, arena_.size()));
+    const std::vector<std::uint8_t> tables = cuda::frame_tables(plan_, arena_layout_);
+    ORBGPU_CUDA_CHECK(cudaMemcpy(arena_.get(), tables.data(), tables.size(), cudaMemcpyHostToDevice));
     staging_.resize(static_cast<size_t>(plan_.input_bytes));
     output_host_.resize(static_cast<size_t>(plan_.output_bytes));
-  }
-
-  template <class T>
-  void upload(DeviceBuffer<T>& dst, const std::vector<T>& src) {
-    if (src.empty()) return;
-    ORBGPU_CUDA_CHECK(cudaMemcpy(dst.get(), src.data(), src.size() * sizeof(T), cudaMemcpyHostToDevice));
-  }
-
-  void upload_tables() {
-    upload(levels_, plan_.levels);
-    upload(cells_, plan_.cells);
-    upload(xtaps_, plan_.xtaps);
-    upload(ytaps_, plan_.ytaps);
-    upload(stereo_scales_, plan_.stereo_scales);
-  }
-
-  cuda::DeviceFrame device_frame() const {
-    cuda::DeviceFrame f{};
-    f.images = plan_.images;
-    f.nlevels = plan_.nlevels;
-    f.n_levels = static_cast<int>(plan_.levels.size());
-    f.n_cells = static_cast<int>(plan_.cells.size());
-    f.levels = levels_.get();
-    f.cells = cells_.get();
-    f.xtaps = xtaps_.get();
-    f.ytaps = ytaps_.get();
-    f.params = reinterpret_cast<const cuda::FrameParams*>(image_arena_.get());
-    f.image_arena = image_arena_.get();
-    f.blurred = blurred_.get();
-    f.scores = scores_.get();
-    f.slots = slots_.get();
-    f.cell_counts = cell_counts_.get();
-    f.candidates = candidates_.get();
-    f.nodes = nodes_.get();
-    f.free_nodes = free_nodes_.get();
-    f.keys = keys_.get();
-    f.scratch = scratch_.get();
-    f.selected = selected_.get();
-    f.expand = expand_.get();
-    f.pending = pending_list_.get();
-    f.pass_nodes = pass_nodes_.get();
-    f.pass_ints = pass_ints_.get();
-    f.pass_best = pass_best_.get();
-    f.keypoints = keypoints_.get();
-    f.level_counts = level_counts_.get();
-    f.output_slots = output_slots_.get();
-    f.output = output_.get();
-    f.out_stereo = plan_.out_stereo;
-    f.stereo_capacity = plan_.stereo_capacity;
-    f.stereo_sads = stereo_sads_.get();
-    f.stereo_scales = stereo_scales_.get();
-    for (int i = 0; i < plan_.images; ++i) {
-      f.out_header[i] = plan_.out_header[i];
-      f.out_keypoints[i] = plan_.out_keypoints[i];
-      f.out_descriptors[i] = plan_.out_descriptors[i];
-    }
-    f.ini_threshold = config_.ini_th_fast;
-    f.min_threshold = config_.min_th_fast;
-    f.rounding = config_.rounding == DescriptorRounding::Fused ? arith::OffsetRounding::Fused
-                                                               : arith::OffsetRounding::Separate;
-    return f;
+    pyramid_host_.resize(static_cast<size_t>(plan_.image_bytes));
+    pyramid_downloaded_ = false;
+    frame_ = cuda::bind_frame(plan_, arena_layout_, arena_.get(), config_);
   }
 
   // `mark` is called after each stage with its name (stage profiling records an event there).
@@ -318,7 +191,7 @@ class CudaExtractor::Impl {
   // pyramid); stage profiling runs every stage in line to time each one.
   template <class Mark>
   void enqueue_pipeline(cudaStream_t s, Mark mark, bool fork) const {
-    const cuda::DeviceFrame f = device_frame();
+    const cuda::DeviceFrame& f = frame_;
     for (int l = 1; l < plan_.nlevels; ++l) cuda::launch_resize_level(f, plan_, l, s);
     mark("pyramid");
     if (fork) {
@@ -344,7 +217,7 @@ class CudaExtractor::Impl {
     mark("orientation+descriptors");
     cuda::launch_stereo_matching(f, plan_, s);
     mark("stereo matching");
-    ORBGPU_CUDA_CHECK(cudaMemcpyAsync(output_host_.get(), output_.get(), plan_.output_bytes,
+    ORBGPU_CUDA_CHECK(cudaMemcpyAsync(output_host_.get(), arena_.get() + arena_layout_.output, plan_.output_bytes,
                                       cudaMemcpyDeviceToHost, s));
     mark("download");
   }
@@ -364,10 +237,11 @@ class CudaExtractor::Impl {
       events.emplace_back(name, e);
     };
     record("start");
-    ORBGPU_CUDA_CHECK(cudaMemcpyAsync(image_arena_.get(), staging_.get(), plan_.input_bytes,
+    ORBGPU_CUDA_CHECK(cudaMemcpyAsync(arena_.get() + arena_layout_.image, staging_.get(), plan_.input_bytes,
                                       cudaMemcpyHostToDevice, stream()));
     record("upload");
     enqueue_pipeline(stream(), record, false);
+    pyramid_downloaded_ = false;
     ORBGPU_CUDA_CHECK(cudaStreamSynchronize(stream()));
     std::vector<std::pair<std::string, float>> out;
     for (size_t i = 1; i < events.size(); ++i) {
@@ -397,28 +271,6 @@ class CudaExtractor::Impl {
     graph_.assign(graph);
   }
 
-  Features parse(int image) const {
-    const std::uint8_t* base = output_host_.get();
-    const auto* h = reinterpret_cast<const cuda::OutHeader*>(base + plan_.out_header[image]);
-    if (h->pad[0] == cuda::kStereoBadInput)
-      throw std::invalid_argument("orbgpu: stereo matching: a SAD window leaves its pyramid level");
-    if (h->pad[0] != cuda::kNoError)
-      throw std::runtime_error("orbgpu: internal error: a device buffer capacity was exceeded (code " +
-                               std::to_string(h->pad[0]) + ")");
-    Features f;
-    const int n = h->count;
-    f.mono_count = h->mono;
-    if (n == 0) return f;
-    const auto* kps = reinterpret_cast<const cuda::OutKeypoint*>(base + plan_.out_keypoints[image]);
-    f.keypoints.reserve(n);
-    for (int i = 0; i < n; ++i)
-      f.keypoints.emplace_back(kps[i].x, kps[i].y, kps[i].size, kps[i].angle, kps[i].response,
-                               kps[i].octave, -1);
-    f.descriptors.create(n, 32, CV_8U);
-    std::memcpy(f.descriptors.data, base + plan_.out_descriptors[image], static_cast<size_t>(n) * 32);
-    return f;
-  }
-
   ExtractorConfig config_;
   ScaleTables scales_;
   int device_;
@@ -431,26 +283,14 @@ class CudaExtractor::Impl {
   bool matching_ = false;
   cv::Mat last_input_[cuda::kMaxImages];
 
-  DeviceBuffer<cuda::DeviceLevel> levels_;
-  DeviceBuffer<cuda::DeviceCell> cells_;
-  DeviceBuffer<arith::ResizeXTap> xtaps_;
-  DeviceBuffer<arith::ResizeYTap> ytaps_;
-  DeviceBuffer<std::uint8_t> image_arena_, blurred_;
-  DeviceBuffer<std::int16_t> scores_;
-  DeviceBuffer<arith::Candidate> slots_, candidates_, keypoints_;
-  DeviceBuffer<int> cell_counts_, free_nodes_, keys_, scratch_, selected_;
-  DeviceBuffer<int> level_counts_, output_slots_;
-  DeviceBuffer<arith::OctreeNode> nodes_;
-  DeviceBuffer<arith::OctreeExpansion> expand_, pending_list_;
-  DeviceBuffer<arith::PassNode> pass_nodes_;
-  DeviceBuffer<int> pass_ints_;
-  DeviceBuffer<unsigned long long> pass_best_;
+  cuda::FrameArena arena_layout_{};
+  DeviceBuffer<std::uint8_t> arena_;
+  cuda::DeviceFrame frame_{};
   // ORBGPU_OCTREE=sequential selects the one-thread quadtree kernel (for diagnosis).
   bool parallel_octree_ = !(std::getenv("ORBGPU_OCTREE") && std::string(std::getenv("ORBGPU_OCTREE")) == "sequential");
-  DeviceBuffer<std::uint8_t> output_;
-  DeviceBuffer<int> stereo_sads_;
-  DeviceBuffer<float> stereo_scales_;
   cuda::PinnedBuffer<std::uint8_t> staging_, output_host_;
+  cuda::PinnedBuffer<std::uint8_t> pyramid_host_;  // the last frame's image arena, once asked for
+  mutable bool pyramid_downloaded_ = false;
   cuda::GraphExec graph_;
 };
 
@@ -460,49 +300,69 @@ CudaExtractor::~CudaExtractor() = default;
 CudaExtractor::CudaExtractor(CudaExtractor&&) noexcept = default;
 CudaExtractor& CudaExtractor::operator=(CudaExtractor&&) noexcept = default;
 
+// Every public call holds the in-use guard for its whole duration; extract = submit + collect
+// under one hold, so another thread cannot slip in between.
 Features CudaExtractor::extract(const cv::Mat& gray, LappingArea lapping) {
-  submit(gray, lapping);
-  return collect();
+  const ExclusiveUse::Scope in_use(impl_->in_use);
+  check_input_image(gray, "input image");
+  impl_->submit_host({gray}, {lapping}, false);
+  return std::move(impl_->collect(false)[0]);
 }
 Features CudaExtractor::extract(const DeviceImage& image, LappingArea lapping) {
-  submit(image, lapping);
-  return collect();
+  const ExclusiveUse::Scope in_use(impl_->in_use);
+  impl_->submit_device(image, lapping);
+  return std::move(impl_->collect(false)[0]);
 }
 StereoFeatures CudaExtractor::extract_stereo(const cv::Mat& left, const cv::Mat& right,
                                              LappingArea left_lapping, LappingArea right_lapping) {
-  submit_stereo(left, right, left_lapping, right_lapping);
-  return collect_stereo();
+  const ExclusiveUse::Scope in_use(impl_->in_use);
+  check_input_image(left, "left image");
+  check_input_image(right, "right image");
+  impl_->submit_host({left, right}, {left_lapping, right_lapping}, true);
+  return impl_->collect_stereo();
 }
 StereoFeatures CudaExtractor::extract_stereo(const cv::Mat& left, const cv::Mat& right,
                                              const StereoCalibration& calibration) {
-  submit_stereo(left, right, calibration);
-  return collect_stereo();
+  const ExclusiveUse::Scope in_use(impl_->in_use);
+  check_stereo_input(left, right, calibration);
+  impl_->submit_host({left, right}, {LappingArea{0, 0}, LappingArea{0, 0}}, true, &calibration);
+  return impl_->collect_stereo();
 }
 void CudaExtractor::submit(const cv::Mat& gray, LappingArea lapping) {
+  const ExclusiveUse::Scope in_use(impl_->in_use);
   check_input_image(gray, "input image");
   impl_->submit_host({gray}, {lapping}, false);
 }
 void CudaExtractor::submit(const DeviceImage& image, LappingArea lapping) {
+  const ExclusiveUse::Scope in_use(impl_->in_use);
   impl_->submit_device(image, lapping);
 }
 void CudaExtractor::submit_stereo(const cv::Mat& left, const cv::Mat& right,
                                   LappingArea left_lapping, LappingArea right_lapping) {
+  const ExclusiveUse::Scope in_use(impl_->in_use);
   check_input_image(left, "left image");
   check_input_image(right, "right image");
   impl_->submit_host({left, right}, {left_lapping, right_lapping}, true);
 }
 void CudaExtractor::submit_stereo(const cv::Mat& left, const cv::Mat& right,
                                   const StereoCalibration& calibration) {
+  const ExclusiveUse::Scope in_use(impl_->in_use);
   check_stereo_input(left, right, calibration);
   impl_->submit_host({left, right}, {LappingArea{0, 0}, LappingArea{0, 0}}, true, &calibration);
 }
 bool CudaExtractor::pending() const { return impl_->pending(); }
-Features CudaExtractor::collect() { return std::move(impl_->collect(false)[0]); }
-StereoFeatures CudaExtractor::collect_stereo() {
-  std::vector<Features> f = impl_->collect(true);
-  return StereoFeatures{std::move(f[0]), std::move(f[1]), impl_->matches()};
+Features CudaExtractor::collect() {
+  const ExclusiveUse::Scope in_use(impl_->in_use);
+  return std::move(impl_->collect(false)[0]);
 }
-std::vector<cv::Mat> CudaExtractor::pyramid(int image) const { return impl_->pyramid(image); }
+StereoFeatures CudaExtractor::collect_stereo() {
+  const ExclusiveUse::Scope in_use(impl_->in_use);
+  return impl_->collect_stereo();
+}
+std::vector<cv::Mat> CudaExtractor::pyramid(int image) const {
+  const ExclusiveUse::Scope in_use(impl_->in_use);
+  return impl_->pyramid(image);
+}
 PipelineSnapshot snapshot_pipeline(const CudaExtractor& ex) { return ex.impl_->snapshot(); }
 std::vector<std::pair<std::string, float>> profile_stages(CudaExtractor& ex, const std::vector<cv::Mat>& images,
                                                           const std::vector<LappingArea>& laps,

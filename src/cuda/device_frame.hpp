@@ -1,5 +1,6 @@
 #pragma once
-// Device pointers of one frame's buffers, passed by value to every kernel.
+// Pointers to one frame's buffers (in its arena, frame_arena.hpp), passed by value to every
+// kernel; the host executor's copy points into host memory.
 #include <cstdint>
 
 #include "frame_plan.hpp"
@@ -40,6 +41,7 @@ struct DeviceFrame {
   int stereo_capacity;
   int* stereo_sads;                // per left keypoint: its recorded SAD, -1 if none
   const float* stereo_scales;      // s[0 .. nlevels), then 1 / s[0 .. nlevels)
+  const std::int8_t* pattern;      // arith::kBriefPattern
   int ini_threshold, min_threshold;
   arith::OffsetRounding rounding;
 };
@@ -52,20 +54,5 @@ enum KernelError : int {
   kListCapacity = 3,
   kStereoBadInput = 4,  // a stereo SAD window would leave its level (not extractor output)
 };
-
-// Launchers, in pipeline order; all queue work on `stream` only.
-void launch_resize_level(const DeviceFrame& f, const FramePlan& plan, int level, cudaStream_t stream);
-void launch_fast_scores(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);
-void launch_fast_cells(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);
-// The quadtree: `parallel` selects the data-parallel passes (octree_parallel.hpp), otherwise the
-// sequential distribution on one thread per level (octree.hpp). Both give the same output.
-void launch_octree(const DeviceFrame& f, const FramePlan& plan, bool parallel, cudaStream_t stream);
-void launch_blur(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);
-void launch_output_slots(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);
-void launch_describe(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);
-// Stereo matching of image 0 against image 1 (a stereo plan whose params ask for it).
-void launch_stereo_matching(const DeviceFrame& f, const FramePlan& plan, cudaStream_t stream);
-// Copies the BRIEF pattern to the current device (once per device).
-void upload_brief_pattern();
 
 }  // namespace orbgpu::cuda

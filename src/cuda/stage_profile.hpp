@@ -5,8 +5,8 @@
 #include <utility>
 #include <vector>
 
-#include "orbgpu/arith/octree.hpp"
 #include "orbgpu/cuda_extractor.hpp"
+#include "pipeline_snapshot.hpp"
 
 namespace orbgpu {
 
@@ -16,12 +16,7 @@ std::vector<std::pair<std::string, float>> profile_stages(
     CudaExtractor& ex, const std::vector<cv::Mat>& images, const std::vector<LappingArea>& laps,
     const StereoCalibration* calibration = nullptr);
 
-// The last frame's intermediate results, per level of image 0.
-struct PipelineSnapshot {
-  std::vector<cv::Mat> scores;                              // CV_16S FAST score maps
-  std::vector<std::vector<arith::Candidate>> candidates;    // gathered, in quadtree input order
-  std::vector<std::vector<arith::Candidate>> keypoints;     // kept by the quadtree, level pixels
-};
+// The last frame's intermediate results.
 PipelineSnapshot snapshot_pipeline(const CudaExtractor& ex);
 
 }  // namespace orbgpu

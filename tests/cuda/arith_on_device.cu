@@ -15,7 +15,8 @@
 #include "orbgpu/arith/octree_parallel.hpp"
 #include "orbgpu/arith/orientation.hpp"
 #include "orbgpu/arith/stereo.hpp"
-#include "cuda/block_sort.cuh"
+#include "cuda/exec/device_executor.cuh"
+#include "cuda/kernels/block_sort.hpp"
 
 namespace orbgpu::test {
 namespace {
@@ -44,8 +45,10 @@ unsigned blocks(size_t n) { return static_cast<unsigned>((n + 255) / 256); }
 // One block sorts each array (offsets[k] .. offsets[k + 1]) in place.
 __global__ void block_sort_kernel(arith::OctreeExpansion* items, const int* offsets, int* scratch,
                                   arith::OctreeExpansion* out) {
+  __shared__ cuda::kernels::BlockSortShared shared;
   const int lo = offsets[blockIdx.x], n = offsets[blockIdx.x + 1] - lo;
-  cuda::block_libstdcxx_sort(items + lo, n, scratch + 2 * lo, out + lo, arith::octree_detail::ExpansionLess{});
+  cuda::kernels::block_libstdcxx_sort(cuda::exec::DeviceBlock{}, shared, items + lo, n, scratch + 2 * lo, out + lo,
+                                      arith::octree_detail::ExpansionLess{});
 }
 
 __global__ void atan_kernel(const float* y, const float* x, float* out, int n) {

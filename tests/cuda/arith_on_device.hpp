@@ -23,7 +23,7 @@ std::vector<arith::RotatedOffset> device_rotated_pattern(const std::vector<float
 std::vector<int> device_fast_scores(const std::vector<std::uint8_t>& image, int w, int h, int variant);
 std::vector<arith::ResizeXTap> device_resize_x_taps(int src_w, int dst_w);
 std::vector<arith::ResizeYTap> device_resize_y_taps(int src_h, int dst_h);
-// The quadtree kernel's block sort (cuda/block_sort.cuh) on each array offsets[k] .. offsets[k+1].
+// The quadtree kernel's block sort (cuda/kernels/block_sort.hpp) on each array offsets[k] .. offsets[k+1].
 std::vector<arith::OctreeExpansion> device_block_sort(const std::vector<arith::OctreeExpansion>& items,
                                                      const std::vector<int>& offsets);
 

@@ -4,6 +4,7 @@
 
 #include "cuda_test_support.hpp"
 #include "support/golden.hpp"
+#include "support/random_config.hpp"
 
 namespace orbgpu::test {
 namespace {
@@ -31,14 +32,7 @@ TEST(CudaRandom, RandomConfigs) {
   ORBGPU_REQUIRE_GPU();
   std::mt19937 rng(20261214);
   for (int i = 0; i < 40; ++i) {
-    ExtractorConfig c;
-    c.nfeatures = std::uniform_int_distribution<int>(1, 5000)(rng);
-    c.scale_factor = std::uniform_real_distribution<float>(1.05f, 2.0f)(rng);
-    if (i % 10 == 0) c.scale_factor = 2.0f;  // exercises the 2x area-average path
-    c.nlevels = std::uniform_int_distribution<int>(1, 12)(rng);
-    c.ini_th_fast = std::uniform_int_distribution<int>(0, 60)(rng);
-    c.min_th_fast = std::uniform_int_distribution<int>(0, 30)(rng);
-    c.rounding = i % 3 == 0 ? DescriptorRounding::Fused : DescriptorRounding::Separate;
+    const ExtractorConfig c = random_config(rng, i, 10);
     const int w = std::uniform_int_distribution<int>(67, 1400)(rng);
     const int h = std::uniform_int_distribution<int>(67, 1100)(rng);
     const LappingArea lap{std::uniform_int_distribution<int>(0, 300)(rng),

@@ -2,92 +2,16 @@
 // computed on the host, so a mismatch names the first stage that differs.
 #include "cuda/stage_profile.hpp"
 #include "cuda_test_support.hpp"
-#include "orbgpu/arith/cell_grid.hpp"
-#include "orbgpu/arith/fast.hpp"
-#include "portable/portable_stages.hpp"
+#include "support/pipeline_stages.hpp"
 #include "support/test_images.hpp"
 
 namespace orbgpu::test {
 namespace {
 
-std::vector<arith::Candidate> host_candidates(const cv::Mat& level, const ExtractorConfig& c) {
-  std::vector<arith::Candidate> out, cell;
-  const arith::CellGrid g = arith::make_cell_grid(level.cols, level.rows);
-  if (!g.usable()) return out;
-  for (int i = 0; i < g.rows; ++i)
-    for (int j = 0; j < g.cols; ++j) {
-      const arith::CellWindow w = arith::cell_window(g, i, j);
-      if (w.skipped) continue;
-      const cv::Mat win = level(cv::Range(w.y0, w.y1), cv::Range(w.x0, w.x1));
-      portable::fast_window(win, c.ini_th_fast, cell);
-      if (cell.empty()) portable::fast_window(win, c.min_th_fast, cell);
-      for (arith::Candidate k : cell) {
-        k.x += static_cast<float>(j * g.cell_w);
-        k.y += static_cast<float>(i * g.cell_h);
-        out.push_back(k);
-      }
-    }
-  return out;
-}
-
-std::vector<arith::Candidate> host_kept(const std::vector<arith::Candidate>& cands, const cv::Mat& level, int target) {
-  const arith::CellGrid g = arith::make_cell_grid(level.cols, level.rows);
-  const int n = static_cast<int>(cands.size());
-  if (n == 0) return {};
-  const int n_ini = arith::octree_initial_nodes(g.max_x - g.min_x, g.max_y - g.min_y);
-  std::vector<arith::OctreeNode> nodes(arith::octree_node_capacity(n, n_ini));
-  std::vector<int> free_nodes(nodes.size()), keys(n), scratch(n), selected(n);
-  std::vector<arith::OctreeExpansion> e(arith::octree_expansion_capacity(n)), p(e.size());
-  const int kept = arith::distribute_octree(cands.data(), n, g.min_x, g.max_x, g.min_y, g.max_y, target,
-                                            {nodes.data(), free_nodes.data(), keys.data(), scratch.data(), e.data(), p.data()},
-                                            selected.data());
-  std::vector<arith::Candidate> out;
-  for (int k = 0; k < kept; ++k) {
-    arith::Candidate c = cands[selected[k]];
-    c.x += 16;
-    c.y += 16;
-    out.push_back(c);
-  }
-  return out;
-}
-
-std::string first_candidate_difference(const std::vector<arith::Candidate>& a, const std::vector<arith::Candidate>& b) {
-  for (size_t i = 0; i < std::min(a.size(), b.size()); ++i)
-    if (a[i].x != b[i].x || a[i].y != b[i].y || a[i].response != b[i].response)
-      return "entry " + std::to_string(i) + ": host (" + std::to_string(a[i].x) + "," + std::to_string(a[i].y) + "," +
-             std::to_string(a[i].response) + ") device (" + std::to_string(b[i].x) + "," + std::to_string(b[i].y) + "," +
-             std::to_string(b[i].response) + ")";
-  if (a.size() != b.size()) return "host has " + std::to_string(a.size()) + " entries, device " + std::to_string(b.size());
-  return "";
-}
-
 void check_stages(const cv::Mat& img, const ExtractorConfig& config) {
   CudaExtractor gpu(config);
   gpu.extract(img);
-  Extractor ref(config, Backend::Reference);
-  ref.extract(img);
-  const std::vector<cv::Mat> levels = ref.pyramid();
-  const std::vector<cv::Mat> gpu_levels = gpu.pyramid();
-  const PipelineSnapshot snap = snapshot_pipeline(gpu);
-  ASSERT_EQ(snap.scores.size(), levels.size());
-  for (size_t l = 0; l < levels.size(); ++l) {
-    const cv::Mat& level = levels[l];
-    ASSERT_EQ(cv::norm(level, gpu_levels[l], cv::NORM_INF), 0.0) << "pyramid level " << l;
-    int score_mismatches = 0;
-    std::string first;
-    for (int y = 3; y < level.rows - 3; ++y)
-      for (int x = 3; x < level.cols - 3; ++x) {
-        const int h = arith::fast_score(level.ptr(y) + x, static_cast<int>(level.step));
-        const int d = snap.scores[l].at<std::int16_t>(y, x);
-        if (h != d && score_mismatches++ == 0)
-          first = "(" + std::to_string(x) + "," + std::to_string(y) + ") host " + std::to_string(h) + " device " + std::to_string(d);
-      }
-    ASSERT_EQ(score_mismatches, 0) << "FAST scores of level " << l << ", first at " << first;
-    const std::vector<arith::Candidate> cands = host_candidates(level, config);
-    ASSERT_EQ(first_candidate_difference(cands, snap.candidates[l]), "") << "candidates of level " << l;
-    const std::vector<arith::Candidate> kept = host_kept(cands, level, ref.scales().features_per_level[l]);
-    ASSERT_EQ(first_candidate_difference(kept, snap.keypoints[l]), "") << "quadtree output of level " << l;
-  }
+  expect_stages_match_host(img, config, gpu.pyramid(), snapshot_pipeline(gpu));
 }
 
 TEST(CudaStages, TexturedImage) {

@@ -8,36 +8,11 @@
 #include "orbgpu/cuda_extractor.hpp"
 #include "orbgpu/stereo_dump.hpp"
 #include "support/golden.hpp"
+#include "support/stereo_checks.hpp"
 #include "support/stereo_golden.hpp"
 
 namespace orbgpu::test {
 namespace {
-
-// A rectified pair: the right image is the left one shifted left by a few pixels per band of
-// rows (positive disparities), plus a little noise.
-std::pair<cv::Mat, cv::Mat> shifted_pair(int w, int h, int seed) {
-  const cv::Mat left = textured_image(w, h, seed);
-  cv::Mat right(h, w, CV_8UC1);
-  cv::RNG rng(seed + 1000);
-  const int bands = 1 + seed % 6;
-  for (int y = 0; y < h; ++y) {
-    const int shift = 2 + (y * bands / h) * 3 + seed % 4;
-    for (int x = 0; x < w; ++x) right.at<std::uint8_t>(y, x) = left.at<std::uint8_t>(y, std::min(w - 1, x + shift));
-  }
-  cv::Mat noise(h, w, CV_8SC1);
-  rng.fill(noise, cv::RNG::UNIFORM, -2, 3);
-  cv::Mat noisy;
-  cv::add(right, noise, noisy, cv::noArray(), CV_8U);
-  return {left, noisy};
-}
-
-void expect_same_matches(const StereoMatches& a, const StereoMatches& b, const std::string& what) {
-  ASSERT_EQ(a.u_right.size(), b.u_right.size()) << what;
-  for (size_t i = 0; i < a.u_right.size(); ++i) {
-    ASSERT_EQ(a.u_right[i], b.u_right[i]) << what << ": keypoint " << i;
-    ASSERT_EQ(a.depth[i], b.depth[i]) << what << ": keypoint " << i;
-  }
-}
 
 class CudaStereoGolden : public ::testing::TestWithParam<size_t> {};
 

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "orbgpu/arith/introsort.hpp"
+#include "cuda/exec/host_executor.hpp"
+#include "cuda/kernels/block_sort.hpp"
 #include "orbgpu/arith/introsort_parallel.hpp"
 #include "stages/stage_test_support.hpp"
 
@@ -286,12 +288,15 @@ TEST(Introsort, HeapSortEqualsPartialSortOfTheWholeRange) {
 }
 
 
-// The level-by-level formulation the CUDA quadtree kernel runs (introsort_parallel.hpp).
+// The level-by-level formulation (introsort_parallel.hpp) as the CUDA quadtree kernel runs it:
+// its block sort body on the host executor.
 std::vector<Item> level_sorted(std::vector<Item> items) {
   const int n = static_cast<int>(items.size());
   std::vector<int> scratch(2 * static_cast<size_t>(n) + 1);
   std::vector<Item> out(items.size());
-  arith::libstdcxx_sort_by_levels(items.data(), n, KeyLess{}, scratch.data(), out.data());
+  cuda::kernels::BlockSortShared shared;
+  cuda::kernels::block_libstdcxx_sort(cuda::exec::HostBlock({0, 0, 0}, 256, cuda::exec::ThreadOrder::Forward), shared,
+                                      items.data(), n, scratch.data(), out.data(), KeyLess{});
   return items;
 }
 

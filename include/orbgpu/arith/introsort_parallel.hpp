@@ -1,6 +1,7 @@
 #pragma once
 // libstdc++'s std::sort (introsort.hpp) recast for a thread block: the same result, bit for bit,
 // computed level by level over the disjoint ranges of the introsort recursion (algorithm 3.5).
+// The block sort itself is src/cuda/kernels/block_sort.hpp; these are the steps it shares.
 //
 // Why this equals the sequential sort:
 // * The ranges of one recursion level are disjoint, so they can be partitioned at once.
@@ -13,8 +14,6 @@
 // * The final insertion sort moves no element past an equal one: it is a stable sort of the
 //   array the recursion leaves, so any stable sort (here, by rank) gives the same result.
 // * A range that reaches the depth limit is heapsorted as the reference does (rare).
-#include <vector>
-
 #include "orbgpu/arith/introsort.hpp"
 
 namespace orbgpu::arith {
@@ -47,43 +46,6 @@ ORBGPU_HD inline int stable_rank(const T* a, int n, int i, Less less) {
   for (int j = 0; j < n; ++j)
     if (less(a[j], a[i]) || (j < i && !less(a[i], a[j]))) ++rank;
   return rank;
-}
-
-// Host twin of the block sort in the CUDA quadtree kernel. `scratch`: 2n ints; `out`: n items.
-// Leaves the sorted sequence in a[0..n).
-template <class T, class Less>
-inline void libstdcxx_sort_by_levels(T* a, int n, Less less, int* scratch, T* out) {
-  namespace d = introsort_detail;
-  if (n <= 1) return;
-  int* left = scratch;
-  int* right = scratch + n;
-  std::vector<SortRange> pending{SortRange{0, n, 2 * d::floor_log2(n)}};
-  while (!pending.empty()) {
-    std::vector<SortRange> deeper;
-    for (const SortRange r : pending) {
-      if (r.hi - r.lo <= d::kThreshold) continue;
-      if (r.depth == 0) {
-        d::heap_sort(a + r.lo, a + r.hi, less);
-        continue;
-      }
-      T* lo = a + r.lo;
-      d::median_to_front(lo, lo + 1, lo + (r.hi - r.lo) / 2, a + r.hi - 1, less);
-      const T pivot = *lo;
-      int n_left = 0, n_right = 0;
-      for (int p = r.lo + 1; p < r.hi; ++p)
-        if (!less(a[p], pivot)) left[r.lo + n_left++] = p;
-      for (int q = r.hi - 1; q > r.lo; --q)
-        if (!less(pivot, a[q])) right[r.lo + n_right++] = q;
-      const int swaps = partition_swap_count(left + r.lo, n_left, right + r.lo, n_right);
-      const int cut = partition_cut(left + r.lo, n_left, right + r.lo, swaps);
-      for (int k = 0; k < swaps; ++k) d::swap_values(a[left[r.lo + k]], a[right[r.lo + k]]);
-      deeper.push_back(SortRange{cut, r.hi, r.depth - 1});
-      deeper.push_back(SortRange{r.lo, cut, r.depth - 1});
-    }
-    pending.swap(deeper);
-  }
-  for (int i = 0; i < n; ++i) out[stable_rank(a, n, i, less)] = a[i];
-  for (int i = 0; i < n; ++i) a[i] = out[i];
 }
 
 }  // namespace orbgpu::arith

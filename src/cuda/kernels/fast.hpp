@@ -1,0 +1,84 @@
+#pragma once
+// FAST scores per pixel, then per cell the suppression with the ini/min threshold fallback and
+// compaction in ORB-SLAM3's candidate order (row-major within the cell's zone).
+#include "../device_frame.hpp"
+#include "../exec/execution.hpp"
+#include "orbgpu/arith/fast.hpp"
+#include "pyramid.hpp"
+
+namespace orbgpu::cuda::kernels {
+
+inline constexpr int kCellThreads = 256;
+
+inline exec::LaunchShape fast_score_shape(const FramePlan& plan) { return blur_shape(plan); }
+
+template <class Block>
+ORBGPU_KERNEL void fast_score_block(const Block& b, const DeviceFrame& f) {
+  const exec::Index3 blk = b.block_index();
+  const DeviceLevel& d = f.levels[blk.z];
+  b.each([&](int t) {
+    // The first kernel of a frame clears the error words the later kernels may raise.
+    if (blk.x == 0 && blk.y == 0 && blk.z == 0 && t < f.images)
+      reinterpret_cast<OutHeader*>(f.output + f.out_header[t])->pad[0] = kNoError;
+    const int x = tile_x(blk, t), y = tile_y(blk, t);
+    if (x >= d.w || y >= d.h) return;
+    int s = 0;
+    if (x >= arith::kFastRadius && x < d.w - arith::kFastRadius && y >= arith::kFastRadius &&
+        y < d.h - arith::kFastRadius)
+      s = arith::fast_score(f.image_arena + d.pixels + static_cast<long long>(y) * d.w + x, d.w);
+    f.scores[d.scores + static_cast<long long>(y) * d.w + x] = static_cast<std::int16_t>(s);
+  });
+}
+
+// One block per cell of the plan's cell table.
+inline exec::LaunchShape fast_cell_shape(const FramePlan& plan) {
+  return {{static_cast<int>(plan.cells.size()), 1, 1}, kCellThreads};
+}
+
+template <class Block>
+ORBGPU_KERNEL void fast_cell_block(const Block& b, const DeviceFrame& f) {
+  const int cell_index = b.block_index().x;
+  const DeviceCell cell = f.cells[cell_index];
+  const DeviceLevel& d = f.levels[cell.level];
+  const std::int16_t* scores = f.scores + d.scores;
+  const arith::PixelZone z = cell.zone;
+  const int zw = z.x1 - z.x0 + 1;
+  const int total = zw * (z.y1 - z.y0 + 1);
+  const int threads = b.size();
+
+  const int ini = arith::fast_clamp_threshold(f.ini_threshold);
+  exec::Local<Block, int> found(b);
+  b.each([&](int t) {
+    for (int idx = t; idx < total && !found[t]; idx += threads)
+      found[t] = arith::fast_keep(scores, d.w, z.x0 + idx % zw, z.y0 + idx / zw, z, ini);
+  });
+  // The fallback threshold applies only to cells whose first pass kept nothing.
+  const int threshold = b.any(found) ? ini : arith::fast_clamp_threshold(f.min_threshold);
+
+  exec::Local<Block, int> keep(b), offset(b);
+  int kept = 0;
+  for (int chunk = 0; chunk < total; chunk += threads) {
+    b.each([&](int t) {
+      const int idx = chunk + t;
+      keep[t] = idx < total && arith::fast_keep(scores, d.w, z.x0 + idx % zw, z.y0 + idx / zw, z, threshold);
+    });
+    const int chunk_kept = b.exclusive_sum(keep, offset);
+    b.each([&](int t) {
+      const int slot = kept + offset[t];
+      if (!keep[t] || slot >= cell.slot_capacity) return;
+      const int idx = chunk + t;
+      const int x = z.x0 + idx % zw, y = z.y0 + idx / zw;
+      f.slots[cell.slot + slot] = arith::Candidate{static_cast<float>(x - d.grid.min_x),
+                                                   static_cast<float>(y - d.grid.min_y),
+                                                   static_cast<float>(scores[static_cast<long long>(y) * d.w + x])};
+    });
+    kept += chunk_kept;
+  }
+  exec::first_thread(b, [&] {
+    f.cell_counts[cell_index] = kept < cell.slot_capacity ? kept : cell.slot_capacity;
+    if (kept > cell.slot_capacity)
+      exec::atomic_exch(reinterpret_cast<int*>(f.output + f.out_header[0]) + 2, kCellCapacity);
+  });
+}
+
+}  // namespace orbgpu::cuda::kernels
