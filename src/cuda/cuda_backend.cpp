@@ -2,6 +2,7 @@
 #include <cuda_runtime.h>
 
 #include "../common/cuda_backend_factory.hpp"
+#include "../common/exclusive_use.hpp"
 #include "orbgpu/cuda_extractor.hpp"
 
 namespace orbgpu {
@@ -10,20 +11,33 @@ namespace {
 class CudaBackend final : public BackendImpl {
  public:
   explicit CudaBackend(const ExtractorConfig& config) : ex_(config) {}
-  Features extract(const cv::Mat& gray, LappingArea lapping) override { return ex_.extract(gray, lapping); }
+  // The guard names the Extractor, as the host backends' does (docs/threading.md).
+  Features extract(const cv::Mat& gray, LappingArea lapping) override {
+    const ExclusiveUse::Scope hold(in_use_);
+    return ex_.extract(gray, lapping);
+  }
   StereoFeatures extract_stereo(const cv::Mat& left, const cv::Mat& right, LappingArea l,
                                 LappingArea r) override {
+    const ExclusiveUse::Scope hold(in_use_);
     return ex_.extract_stereo(left, right, l, r);
   }
   StereoFeatures extract_stereo(const cv::Mat& left, const cv::Mat& right,
                                 const StereoCalibration& calibration) override {
+    const ExclusiveUse::Scope hold(in_use_);
     return ex_.extract_stereo(left, right, calibration);
   }
-  std::vector<cv::Mat> pyramid() const override { return ex_.pyramid(0); }
-  std::vector<cv::Mat> stereo_pyramid(int image) const override { return ex_.pyramid(image); }
+  std::vector<cv::Mat> pyramid() const override {
+    const ExclusiveUse::Scope hold(in_use_);
+    return ex_.pyramid(0);
+  }
+  std::vector<cv::Mat> stereo_pyramid(int image) const override {
+    const ExclusiveUse::Scope hold(in_use_);
+    return ex_.pyramid(image);
+  }
 
  private:
   CudaExtractor ex_;
+  ExclusiveUse in_use_{"orbgpu::Extractor"};
 };
 
 }  // namespace

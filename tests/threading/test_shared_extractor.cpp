@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "orbgpu/cuda_extractor.hpp"
 #include "orbgpu/dump.hpp"
 #include "orbgpu/extractor.hpp"
 #include "threading_images.hpp"
@@ -39,44 +40,55 @@ void classify(F&& extract, const std::string& expected, Tally& tally) {
   }
 }
 
-class SharedExtractor : public ::testing::TestWithParam<Backend> {};
-
-TEST_P(SharedExtractor, ConcurrentCallsAreRefusedNeverCorrupted) {
+// Two threads call `extract(frame)` on one object with a big and a small frame until the guard
+// has refused a few calls (or 60 s pass), then checks the tally: refusals naming `what`, never
+// another result than the single-thread one, and the object intact afterwards.
+template <class Extract>
+void expect_refused_never_corrupted(Extract extract, const char* what) {
   const cv::Mat big = textured_frame(1241, 376, 5);
   const cv::Mat small = textured_frame(160, 120, 6);
-  Extractor shared({}, GetParam());
-  const std::string expected_big = format_dump(shared.extract(big, {0, 1000}), big.size());
-  const std::string expected_small = format_dump(shared.extract(small, {0, 1000}), small.size());
-
+  const std::string expected_big = extract(big), expected_small = extract(small);
   Tally tally;
   std::atomic<bool> stop{false};
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   const auto worker = [&](const cv::Mat& frame, const std::string& expected) {
     while (!stop.load()) {
-      classify([&] { return format_dump(shared.extract(frame, {0, 1000}), frame.size()); },
-               expected, tally);
-      if ((tally.refused.load() >= 3 && tally.exact.load() >= 2) ||
-          std::chrono::steady_clock::now() > deadline) {
+      classify([&] { return extract(frame); }, expected, tally);
+      if ((tally.refused.load() >= 3 && tally.exact.load() >= 2) || std::chrono::steady_clock::now() > deadline)
         stop = true;
-      }
     }
   };
   std::thread a(worker, std::cref(big), std::cref(expected_big));
   std::thread b(worker, std::cref(small), std::cref(expected_small));
   a.join();
   b.join();
-
   EXPECT_EQ(tally.corrupted.load(), 0) << "a call returned output that is not the single-thread one";
   EXPECT_EQ(tally.other.load(), 0) << "a call failed with something other than std::logic_error";
   ASSERT_GE(tally.refused.load(), 1) << "no overlapping call within 60 s (" << tally.exact.load()
                                      << " calls ran alone)";
-  EXPECT_NE(tally.refusal.find("orbgpu::Extractor used from two threads at once"), std::string::npos)
+  EXPECT_NE(tally.refusal.find(std::string(what) + " used from two threads at once"), std::string::npos)
       << tally.refusal;
-  // Refusals leave the extractor intact.
-  EXPECT_EQ(format_dump(shared.extract(big, {0, 1000}), big.size()), expected_big);
+  EXPECT_EQ(extract(big), expected_big) << "a refusal harmed the object";
+}
+
+class SharedExtractor : public ::testing::TestWithParam<Backend> {};
+
+void skip_without_device(Backend backend) {
+  if (backend == Backend::Cuda && !cuda_available()) GTEST_SKIP() << "no CUDA device present";
+}
+
+TEST_P(SharedExtractor, ConcurrentCallsAreRefusedNeverCorrupted) {
+  skip_without_device(GetParam());
+  if (::testing::Test::IsSkipped()) return;
+  Extractor shared({}, GetParam());
+  expect_refused_never_corrupted(
+      [&](const cv::Mat& frame) { return format_dump(shared.extract(frame, {0, 1000}), frame.size()); },
+      "orbgpu::Extractor");
 }
 
 TEST_P(SharedExtractor, TakingTurnsUnderALockIsFine) {
+  skip_without_device(GetParam());
+  if (::testing::Test::IsSkipped()) return;
   const std::vector<cv::Mat> frames = threading_frames();
   Extractor reference_run({}, GetParam());
   std::vector<std::string> expected;
@@ -103,10 +115,17 @@ TEST_P(SharedExtractor, TakingTurnsUnderALockIsFine) {
   EXPECT_EQ(tally.refused.load() + tally.corrupted.load() + tally.other.load(), 0);
 }
 
-// The Cuda backend's calls have no guard yet (docs/reliability.md, "in-use guard"): sharing a
-// Cuda extractor stays undefined, so it is not exercised here.
-INSTANTIATE_TEST_SUITE_P(CpuBackends, SharedExtractor,
-                         ::testing::Values(Backend::Reference, Backend::Portable),
+// CudaExtractor's own calls hold its guard too; extract() holds it across submit and collect.
+TEST(SharedCudaExtractor, ConcurrentCallsAreRefusedNeverCorrupted) {
+  if (!cuda_available()) GTEST_SKIP() << "no CUDA device present";
+  CudaExtractor shared{ExtractorConfig{}};
+  expect_refused_never_corrupted(
+      [&](const cv::Mat& frame) { return format_dump(shared.extract(frame, {0, 1000}), frame.size()); },
+      "orbgpu::CudaExtractor");
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, SharedExtractor,
+                         ::testing::Values(Backend::Reference, Backend::Portable, Backend::Cuda),
                          [](const ::testing::TestParamInfo<Backend>& info) {
                            return to_string(info.param);
                          });
