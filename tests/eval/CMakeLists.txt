@@ -19,6 +19,7 @@ add_executable(orbgpu_eval_tests
   metrics_test.cpp
   trajectory_io_test.cpp)
 target_link_libraries(orbgpu_eval_tests PRIVATE orbgpu_eval nlohmann_json::nlohmann_json GTest::gtest_main)
+target_include_directories(orbgpu_eval_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(orbgpu_eval_tests PRIVATE ORBGPU_EVAL_EXE="$<TARGET_FILE:orbgpu-eval>")
 add_dependencies(orbgpu_eval_tests orbgpu-eval)
 if(TARGET orbgpu-synth)

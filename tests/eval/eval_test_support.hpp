@@ -1,8 +1,5 @@
 #pragma once
 // Helpers of the trajectory evaluation tests: temporary folders, synthetic trajectories, files.
-#include <unistd.h>
-
-#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -11,32 +8,14 @@
 #include <gtest/gtest.h>
 
 #include "orbgpu/eval/trajectory.hpp"
+#include "support/temp_dir.hpp"
 
 namespace orbgpu::eval::testing {
 
 /// A fresh directory below the system temp dir, removed again on destruction.
-class TempDir {
+class TempDir : public orbgpu::test::TempDir {
  public:
-  TempDir() {
-    static std::atomic<int> counter{0};
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const std::string name = info != nullptr ? info->name() : "test";
-    path_ = std::filesystem::temp_directory_path() /
-            ("orbgpu_eval_" + name + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
+  TempDir() : orbgpu::test::TempDir("orbgpu_eval_") {}
 };
 
 inline void write_text(const std::filesystem::path& file, const std::string& text) {

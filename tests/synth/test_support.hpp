@@ -1,40 +1,19 @@
 #pragma once
 // Helpers shared by the synthetic-dataset tests.
-#include <atomic>
 #include <filesystem>
 #include <string>
-#include <unistd.h>
 
 #include <gtest/gtest.h>
 
+#include "support/temp_dir.hpp"
 #include "synth/synth_config.hpp"
 
 namespace orbgpu::synth::testing {
 
 /// A fresh directory below the system temp dir, removed again on destruction.
-class TempDir {
+class TempDir : public orbgpu::test::TempDir {
  public:
-  TempDir() {
-    static std::atomic<int> counter{0};
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const std::string name = info != nullptr ? info->name() : "test";
-    path_ = std::filesystem::temp_directory_path() /
-            ("orbgpu_synth_" + name + "_" + std::to_string(::getpid()) + "_" +
-             std::to_string(counter++));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
+  TempDir() : orbgpu::test::TempDir("orbgpu_synth_") {}
 };
 
 /// A short, quick configuration writing into `dir`.
