@@ -54,6 +54,24 @@ int rotation_consistency(const std::vector<std::vector<int>>& bins, std::vector<
   return removed;
 }
 
+namespace {
+
+// Drops the matches (current keypoint indices, bins of their rotation differences) that the
+// rotation histogram rejects; returns how many are kept.
+int keep_rotation_consistent(const std::vector<std::vector<int>>& bins, const std::vector<int>& matched_cur,
+                             Frame& current) {
+  std::vector<int> kept = matched_cur;
+  rotation_consistency(bins, kept);
+  int n = 0;
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    if (kept[k] < 0) current.points[static_cast<std::size_t>(matched_cur[k])] = nullptr;
+    else ++n;
+  }
+  return n;
+}
+
+}  // namespace
+
 int search_by_projection(Frame& current, const Frame& last, double th) {
   const FrameContext& ctx = *current.ctx;
   const StereoCamera& cam = ctx.camera;
@@ -100,14 +118,7 @@ int search_by_projection(Frame& current, const Frame& last, double th) {
       matched_cur.push_back(best_idx);
     }
   }
-  std::vector<int> kept = matched_cur;
-  rotation_consistency(bins, kept);
-  int n = 0;
-  for (std::size_t k = 0; k < kept.size(); ++k) {
-    if (kept[k] < 0) current.points[static_cast<std::size_t>(matched_cur[k])] = nullptr;
-    else ++n;
-  }
-  return n;
+  return keep_rotation_consistent(bins, matched_cur, current);
 }
 
 int search_by_projection(Frame& current, const std::vector<MapPoint*>& points, double th, double nn_ratio) {
@@ -183,14 +194,7 @@ int search_by_projection(Frame& current, const KeyFrame& keyframe, double th, do
       matched_cur.push_back(best_idx);
     }
   }
-  std::vector<int> kept = matched_cur;
-  rotation_consistency(bins, kept);
-  int n = 0;
-  for (std::size_t k = 0; k < kept.size(); ++k) {
-    if (kept[k] < 0) current.points[static_cast<std::size_t>(matched_cur[k])] = nullptr;
-    else ++n;
-  }
-  return n;
+  return keep_rotation_consistent(bins, matched_cur, current);
 }
 
 Eigen::Matrix3d fundamental_matrix(const KeyFrame& kf1, const KeyFrame& kf2) {
