@@ -35,12 +35,21 @@ bool all_identical(const ComparisonRun& run) {
 
 ComparisonRun run_comparison(FrameSource& source, FeatureSide& reference, FeatureSide& candidate,
                              const AgreeOptions& options, const StereoSetup& stereo) {
-  ComparisonRun run{source.description(), source.kind(), reference.label(), candidate.label(),
-                    AgreementAccumulator(options.max_mismatches), std::nullopt, std::nullopt};
+  ComparisonRun run{source.description(),
+                    source.kind(),
+                    reference.label(),
+                    candidate.label(),
+                    AgreementAccumulator(options.max_mismatches),
+                    std::nullopt,
+                    std::nullopt,
+                    0,
+                    0,
+                    0,
+                    std::nullopt,
+                    stereo.not_compared};
   if (stereo.calibration)
     run.stereo = StereoComparison{*stereo.calibration, stereo.calibration_source,
                                   StereoAgreementTotals(options.max_mismatches)};
-  run.stereo_not_compared = stereo.not_compared;
   ProgressBar progress(!options.quiet, source.frame_count());
   const auto warn = [&](const std::string& message) {
     if (!options.quiet) progress.print_line("orbgpu-agree: warning: " + message);
