@@ -15,7 +15,7 @@ def main():
     ctx = data.get("context", {})
     rows = {}
     for b in data["benchmarks"]:
-        m = re.match(r"(EndToEnd|Throughput|CudaStage|ReferenceStage|PortableStage)/([^/]+)/([^/]+)(?:/(\d+))?", b["name"])
+        m = re.match(r"(EndToEnd|Throughput|CudaStage|ReferenceStage|PortableStage|StereoMatch|CudaStereoStage)/([^/]+)/([^/]+)(?:/(\d+))?", b["name"])
         if not m or b.get("error_occurred"):
             continue
         kind, what, res, arg = m.groups()
@@ -45,7 +45,7 @@ def main():
     stage_names = ["upload", "pyramid", "fast", "octree", "orientation", "blur", "descriptors",
                    "orientation+descriptors", "assembly", "download"]
     for res, r in rows.items():
-        if not any(k[0].endswith("Stage") for k in r):
+        if not any(k[0] in ("CudaStage", "ReferenceStage", "PortableStage") for k in r):
             continue
         print(f"\nPer-stage time of one {res} frame, microseconds (Cuda: device time from CUDA events, "
               "pipeline without its graph; CPU: wall clock, one thread):\n")
@@ -73,6 +73,39 @@ def main():
             ratio = f"{ref / cuda:.0f}x" if cuda and ref else "-"
             fmt = lambda v: f"{v:.1f}" if v is not None else "-"
             print(f"| {n} | {cuda_text} | {fmt(ref)} | {ratio} | {fmt(port)} |")
+
+    stereo_table(rows)
+
+
+def stereo_table(rows):
+    """The stereo front end: matching alone on the host matchers, the matched pair end to end on
+    the Reference backend and on the Cuda backend, and the Cuda stages of a matched pair."""
+    fmt = lambda v: f"{v[0]:.3f} ms" if v else "-"
+    printed = False
+    for res, r in rows.items():
+        ref_pair = r.get(("EndToEnd", "Reference_stereo_matched_1thread", None))
+        gpu_pair = r.get(("EndToEnd", "Cuda_stereo_matched", None))
+        ref_match = r.get(("StereoMatch", "Reference_1thread", None))
+        port_match = r.get(("StereoMatch", "Portable_1thread", None))
+        if not (ref_pair or gpu_pair or ref_match or port_match):
+            continue
+        if not printed:
+            print("\nStereo pairs with matching (rectified pairs, one thread for the CPU figures):\n")
+            print("| pair | matching alone, Reference | matching alone, Portable | Reference pair | Cuda pair | speed-up |")
+            print("|---|---:|---:|---:|---:|---:|")
+            printed = True
+        ratio = f"{ref_pair[0] / gpu_pair[0]:.1f}x" if ref_pair and gpu_pair else "-"
+        print(f"| {res} | {fmt(ref_match)} | {fmt(port_match)} | {fmt(ref_pair)} | {fmt(gpu_pair)} | {ratio} |")
+    for res, r in rows.items():
+        stages = [(k[1], v) for k, v in r.items() if k[0] == "CudaStereoStage"]
+        if not stages:
+            continue
+        print(f"\nPer-stage device time of one matched {res} pair, microseconds (CUDA events):\n")
+        print("| stage | Cuda |")
+        print("|---|---:|")
+        for name, v in stages:
+            print(f"| {name} | {v[0] * 1e3:.1f} |")
+
 
 if __name__ == "__main__":
     main()
