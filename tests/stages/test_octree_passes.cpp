@@ -1,9 +1,12 @@
-// The data-parallel quadtree (octree_parallel.hpp, the CUDA kernel's host twin) keeps exactly
-// the keypoints, in exactly the order, of the sequential distribution.
+// The data-parallel quadtree (octree_parallel.hpp) as the CUDA kernel runs it, its body on the
+// host executor, keeps exactly the keypoints, in exactly the order, of the sequential
+// distribution.
 #include <random>
 
 #include <gtest/gtest.h>
 
+#include "cuda/exec/host_executor.hpp"
+#include "cuda/kernels/octree.hpp"
 #include "orbgpu/arith/octree.hpp"
 #include "orbgpu/arith/octree_parallel.hpp"
 
@@ -22,18 +25,52 @@ std::vector<int> sequential(const std::vector<Candidate>& c, int w, int h, int t
   return std::vector<int>(selected.begin(), selected.begin() + kept);
 }
 
-std::vector<int> passes(const std::vector<Candidate>& c, int w, int h, int target) {
+// One level's quadtree by the kernel body: one cell holding all candidates, buffers sized as the
+// frame plan sizes them.
+std::vector<int> passes(const std::vector<Candidate>& c, int w, int h, int target,
+                        cuda::exec::ThreadOrder order = cuda::exec::ThreadOrder::Forward) {
   const int n = static_cast<int>(c.size());
+  if (n == 0) return {};
   const int L = octree_list_capacity(n, octree_initial_nodes(w, h), target);
-  std::vector<PassNode> list(L), next(L), children(4 * L);
-  std::vector<int> child_position(4 * L), position(L), pending_index(L), node_of(n), child_of(n), selected(n);
-  std::vector<OctreeExpansion> expand(L), pending(L);
+  cuda::DeviceLevel level{};
+  level.grid.min_x = 16;
+  level.grid.max_x = 16 + w;
+  level.grid.min_y = 16;
+  level.grid.max_y = 16 + h;
+  level.n_cells = 1;
+  level.target = target;
+  level.pass_capacity = L;
+  level.keypoint_capacity = n;
+  const cuda::DeviceCell cell{};
+  int cell_count = n, level_count = -1;
+  std::vector<Candidate> slots = c, candidates(n), keypoints(n);
+  std::vector<PassNode> pass_nodes(6 * static_cast<size_t>(L));
+  std::vector<int> pass_ints(6 * static_cast<size_t>(L)), keys(n), scratch(n), selected(n);
+  const size_t expansions = static_cast<size_t>(std::max(octree_expansion_capacity(n), L));
+  std::vector<OctreeExpansion> expand(expansions), pending(expansions);
   std::vector<unsigned long long> best(L);
-  const PassBuffers b{list.data(), next.data(), children.data(), child_position.data(), position.data(),
-                      pending_index.data(), expand.data(), pending.data(), node_of.data(), child_of.data(),
-                      best.data()};
-  const int kept = distribute_octree_passes(c.data(), n, 16, 16 + w, 16, 16 + h, target, b, selected.data());
-  return std::vector<int>(selected.begin(), selected.begin() + kept);
+  cuda::OutHeader header{};
+  cuda::DeviceFrame f{};
+  f.levels = &level;
+  f.cells = &cell;
+  f.cell_counts = &cell_count;
+  f.slots = slots.data();
+  f.candidates = candidates.data();
+  f.pass_nodes = pass_nodes.data();
+  f.pass_ints = pass_ints.data();
+  f.pass_best = best.data();
+  f.expand = expand.data();
+  f.pending = pending.data();
+  f.keys = keys.data();
+  f.scratch = scratch.data();
+  f.selected = selected.data();
+  f.keypoints = keypoints.data();
+  f.level_counts = &level_count;
+  f.output = reinterpret_cast<std::uint8_t*>(&header);
+  cuda::kernels::OctreePassShared shared{};
+  cuda::kernels::octree_passes_block(cuda::exec::HostBlock({0, 0, 0}, cuda::kernels::kPassThreads, order), shared, f);
+  EXPECT_EQ(header.pad[0], 0) << "the kernel reported a capacity";
+  return std::vector<int>(selected.begin(), selected.begin() + level_count);
 }
 
 // Distinct integer positions inside the detection area, as FAST candidates are, with few
@@ -69,7 +106,8 @@ TEST(OctreePasses, EqualsTheSequentialDistribution) {
     const int n = static_cast<int>(rng() % (i % 10 == 0 ? 20000 : 3000));
     const int target = i % 7 == 0 ? static_cast<int>(rng() % 5) : static_cast<int>(1 + rng() % 2500);
     const std::vector<Candidate> c = random_candidates(rng, w, h, n);
-    ASSERT_EQ(passes(c, w, h, target), sequential(c, w, h, target))
+    const cuda::exec::ThreadOrder order = i % 2 ? cuda::exec::ThreadOrder::Reverse : cuda::exec::ThreadOrder::Forward;
+    ASSERT_EQ(passes(c, w, h, target, order), sequential(c, w, h, target))
         << "case " << i << ": " << w << "x" << h << " n=" << c.size() << " N=" << target;
     ++cases;
   }

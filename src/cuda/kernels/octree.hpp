@@ -84,7 +84,7 @@ struct OctreePassShared {
   int kept;
 };
 
-// arith::distribute_octree_passes with one thread per element.
+// The quadtree as data-parallel passes (arith/octree_parallel.hpp), one thread per element.
 template <class Block>
 ORBGPU_KERNEL void octree_passes_block(const Block& b, OctreePassShared& s, const DeviceFrame& f) {
   const int li = b.block_index().x;
