@@ -9,7 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#ifdef ORBGPU_WITH_CUDA
 #include "orbgpu/cuda_extractor.hpp"
+#endif
 #include "orbgpu/dump.hpp"
 #include "orbgpu/extractor.hpp"
 #include "threading_images.hpp"
@@ -116,6 +118,7 @@ TEST_P(SharedExtractor, TakingTurnsUnderALockIsFine) {
 }
 
 // CudaExtractor's own calls hold its guard too; extract() holds it across submit and collect.
+#ifdef ORBGPU_WITH_CUDA
 TEST(SharedCudaExtractor, ConcurrentCallsAreRefusedNeverCorrupted) {
   if (!cuda_available()) GTEST_SKIP() << "no CUDA device present";
   CudaExtractor shared{ExtractorConfig{}};
@@ -123,6 +126,11 @@ TEST(SharedCudaExtractor, ConcurrentCallsAreRefusedNeverCorrupted) {
       [&](const cv::Mat& frame) { return format_dump(shared.extract(frame, {0, 1000}), frame.size()); },
       "orbgpu::CudaExtractor");
 }
+#else
+TEST(SharedCudaExtractor, ConcurrentCallsAreRefusedNeverCorrupted) {
+  GTEST_SKIP() << "orbgpu built without CUDA: CudaExtractor does not exist in this build";
+}
+#endif
 
 INSTANTIATE_TEST_SUITE_P(Backends, SharedExtractor,
                          ::testing::Values(Backend::Reference, Backend::Portable, Backend::Cuda),
