@@ -132,7 +132,7 @@ class CudaExtractor::Impl {
   PipelineSnapshot snapshot() const {
     if (!have_plan_) return {};
     synchronize();
-    return cuda::read_snapshot(plan_, arena_layout_, reader());
+    return cuda::read_snapshot(plan_, frame_, arena_.get(), reader());
   }
 
  // Held by every public call of CudaExtractor (docs/threading.md).

@@ -1,119 +1,108 @@
 #include "frame_arena.hpp"
 
 #include <cstring>
+#include <type_traits>
 
 #include "orbgpu/arith/brief_pattern.hpp"
 
 namespace orbgpu::cuda {
 namespace {
 
-// Offsets are 256-byte aligned: enough for every element type and for coalesced access.
-class ArenaCursor {
- public:
-  template <class T>
-  long long take(long long count) {
-    const long long at = offset_;
-    offset_ = (offset_ + (count > 0 ? count : 1) * static_cast<long long>(sizeof(T)) + 255) / 256 * 256;
-    return at;
-  }
-  long long offset() const { return offset_; }
-
- private:
-  long long offset_ = 0;
+template <class Member>
+struct Pointee;
+template <class T>
+struct Pointee<T* DeviceFrame::*> {
+  using type = T;
 };
 
-template <class T>
-void put(std::vector<std::uint8_t>& bytes, long long offset, const std::vector<T>& values) {
-  if (!values.empty()) std::memcpy(bytes.data() + offset, values.data(), values.size() * sizeof(T));
+// Every buffer of a frame's arena, in arena order: the DeviceFrame member that points to it and
+// its element count. The tables (the buffers the kernels only read) come first. The only place a
+// buffer is listed.
+template <class Visit>
+void visit_buffers(const FramePlan& p, Visit&& visit) {
+  visit(&DeviceFrame::levels, static_cast<long long>(p.levels.size()));
+  visit(&DeviceFrame::cells, static_cast<long long>(p.cells.size()));
+  visit(&DeviceFrame::xtaps, static_cast<long long>(p.xtaps.size()));
+  visit(&DeviceFrame::ytaps, static_cast<long long>(p.ytaps.size()));
+  visit(&DeviceFrame::stereo_scales, static_cast<long long>(p.stereo_scales.size()));
+  visit(&DeviceFrame::pattern, static_cast<long long>(sizeof(arith::kBriefPattern)));
+  visit(&DeviceFrame::image_arena, p.image_bytes);
+  visit(&DeviceFrame::blurred, p.blurred_bytes);
+  visit(&DeviceFrame::scores, p.score_count);
+  visit(&DeviceFrame::slots, p.candidate_count);
+  visit(&DeviceFrame::cell_counts, static_cast<long long>(p.cells.size()));
+  visit(&DeviceFrame::candidates, p.candidate_count);
+  visit(&DeviceFrame::nodes, p.node_count);
+  visit(&DeviceFrame::free_nodes, p.node_count);
+  visit(&DeviceFrame::keys, p.candidate_count);
+  visit(&DeviceFrame::scratch, p.candidate_count);
+  visit(&DeviceFrame::selected, p.candidate_count);
+  visit(&DeviceFrame::expand, p.expansion_count);
+  visit(&DeviceFrame::pending, p.expansion_count);
+  visit(&DeviceFrame::pass_nodes, p.pass_node_count);
+  visit(&DeviceFrame::pass_ints, p.pass_int_count);
+  visit(&DeviceFrame::pass_best, p.pass_best_count);
+  visit(&DeviceFrame::keypoints, p.keypoint_count);
+  visit(&DeviceFrame::level_counts, static_cast<long long>(p.levels.size()));
+  visit(&DeviceFrame::output_slots, p.keypoint_count);
+  visit(&DeviceFrame::stereo_sads, p.stereo_capacity);
+  visit(&DeviceFrame::output, p.output_bytes);
 }
 
 template <class T>
-T* at(std::uint8_t* base, long long offset) {
-  return reinterpret_cast<T*>(base + offset);
+void put(std::vector<std::uint8_t>& bytes, long long at, const std::vector<T>& values) {
+  if (!values.empty()) std::memcpy(bytes.data() + at, values.data(), values.size() * sizeof(T));
 }
 
 }  // namespace
 
 FrameArena layout_frame_arena(const FramePlan& p) {
-  FrameArena a{};
-  ArenaCursor c;
-  a.levels = c.take<DeviceLevel>(static_cast<long long>(p.levels.size()));
-  a.cells = c.take<DeviceCell>(static_cast<long long>(p.cells.size()));
-  a.xtaps = c.take<arith::ResizeXTap>(static_cast<long long>(p.xtaps.size()));
-  a.ytaps = c.take<arith::ResizeYTap>(static_cast<long long>(p.ytaps.size()));
-  a.stereo_scales = c.take<float>(static_cast<long long>(p.stereo_scales.size()));
-  a.pattern = c.take<std::int8_t>(sizeof(arith::kBriefPattern));
-  a.tables_bytes = c.offset();
-  a.image = c.take<std::uint8_t>(p.image_bytes);
-  a.blurred = c.take<std::uint8_t>(p.blurred_bytes);
-  a.scores = c.take<std::int16_t>(p.score_count);
-  a.slots = c.take<arith::Candidate>(p.candidate_count);
-  a.cell_counts = c.take<int>(static_cast<long long>(p.cells.size()));
-  a.candidates = c.take<arith::Candidate>(p.candidate_count);
-  a.nodes = c.take<arith::OctreeNode>(p.node_count);
-  a.free_nodes = c.take<int>(p.node_count);
-  a.keys = c.take<int>(p.candidate_count);
-  a.scratch = c.take<int>(p.candidate_count);
-  a.selected = c.take<int>(p.candidate_count);
-  a.expand = c.take<arith::OctreeExpansion>(p.expansion_count);
-  a.pending = c.take<arith::OctreeExpansion>(p.expansion_count);
-  a.pass_nodes = c.take<arith::PassNode>(p.pass_node_count);
-  a.pass_ints = c.take<int>(p.pass_int_count);
-  a.pass_best = c.take<unsigned long long>(p.pass_best_count);
-  a.keypoints = c.take<arith::Candidate>(p.keypoint_count);
-  a.level_counts = c.take<int>(static_cast<long long>(p.levels.size()));
-  a.output_slots = c.take<int>(p.keypoint_count);
-  a.stereo_sads = c.take<int>(p.stereo_capacity);
-  a.output = c.take<std::uint8_t>(p.output_bytes);
-  a.bytes = c.offset();
+  FrameArena a;
+  long long cursor = 0;
+  visit_buffers(p, [&](auto member, long long count) {
+    using T = typename Pointee<decltype(member)>::type;
+    if constexpr (std::is_same_v<decltype(member), std::uint8_t* DeviceFrame::*>) {
+      if (member == &DeviceFrame::image_arena) a.image = cursor;
+      if (member == &DeviceFrame::output) a.output = cursor;
+    }
+    a.offsets.push_back(cursor);
+    // 256-byte aligned: enough for every element type and for coalesced access.
+    cursor = (cursor + (count > 0 ? count : 1) * static_cast<long long>(sizeof(T)) + 255) / 256 * 256;
+    if constexpr (std::is_const_v<T>) a.tables_bytes = cursor;  // the kernels never write a table
+  });
+  a.bytes = cursor;
   return a;
 }
 
 std::vector<std::uint8_t> frame_tables(const FramePlan& p, const FrameArena& a) {
   std::vector<std::uint8_t> bytes(static_cast<size_t>(a.tables_bytes));
-  put(bytes, a.levels, p.levels);
-  put(bytes, a.cells, p.cells);
-  put(bytes, a.xtaps, p.xtaps);
-  put(bytes, a.ytaps, p.ytaps);
-  put(bytes, a.stereo_scales, p.stereo_scales);
-  std::memcpy(bytes.data() + a.pattern, arith::kBriefPattern, sizeof(arith::kBriefPattern));
+  size_t k = 0;
+  visit_buffers(p, [&](auto member, long long) {
+    using M = decltype(member);
+    const long long at = a.offsets[k++];
+    if constexpr (std::is_same_v<M, const DeviceLevel* DeviceFrame::*>) put(bytes, at, p.levels);
+    if constexpr (std::is_same_v<M, const DeviceCell* DeviceFrame::*>) put(bytes, at, p.cells);
+    if constexpr (std::is_same_v<M, const arith::ResizeXTap* DeviceFrame::*>) put(bytes, at, p.xtaps);
+    if constexpr (std::is_same_v<M, const arith::ResizeYTap* DeviceFrame::*>) put(bytes, at, p.ytaps);
+    if constexpr (std::is_same_v<M, const float* DeviceFrame::*>) put(bytes, at, p.stereo_scales);
+    if constexpr (std::is_same_v<M, const std::int8_t* DeviceFrame::*>)
+      std::memcpy(bytes.data() + at, arith::kBriefPattern, sizeof(arith::kBriefPattern));
+  });
   return bytes;
 }
 
 DeviceFrame bind_frame(const FramePlan& p, const FrameArena& a, std::uint8_t* base, const ExtractorConfig& config) {
   DeviceFrame f{};
+  size_t k = 0;
+  visit_buffers(p, [&](auto member, long long) {
+    using T = typename Pointee<decltype(member)>::type;
+    f.*member = reinterpret_cast<T*>(base + a.offsets[k++]);
+  });
+  f.params = reinterpret_cast<const FrameParams*>(f.image_arena);
   f.images = p.images;
   f.nlevels = p.nlevels;
   f.n_levels = static_cast<int>(p.levels.size());
   f.n_cells = static_cast<int>(p.cells.size());
-  f.levels = at<const DeviceLevel>(base, a.levels);
-  f.cells = at<const DeviceCell>(base, a.cells);
-  f.xtaps = at<const arith::ResizeXTap>(base, a.xtaps);
-  f.ytaps = at<const arith::ResizeYTap>(base, a.ytaps);
-  f.stereo_scales = at<const float>(base, a.stereo_scales);
-  f.pattern = at<const std::int8_t>(base, a.pattern);
-  f.params = at<const FrameParams>(base, a.image);
-  f.image_arena = base + a.image;
-  f.blurred = base + a.blurred;
-  f.scores = at<std::int16_t>(base, a.scores);
-  f.slots = at<arith::Candidate>(base, a.slots);
-  f.cell_counts = at<int>(base, a.cell_counts);
-  f.candidates = at<arith::Candidate>(base, a.candidates);
-  f.nodes = at<arith::OctreeNode>(base, a.nodes);
-  f.free_nodes = at<int>(base, a.free_nodes);
-  f.keys = at<int>(base, a.keys);
-  f.scratch = at<int>(base, a.scratch);
-  f.selected = at<int>(base, a.selected);
-  f.expand = at<arith::OctreeExpansion>(base, a.expand);
-  f.pending = at<arith::OctreeExpansion>(base, a.pending);
-  f.pass_nodes = at<arith::PassNode>(base, a.pass_nodes);
-  f.pass_ints = at<int>(base, a.pass_ints);
-  f.pass_best = at<unsigned long long>(base, a.pass_best);
-  f.keypoints = at<arith::Candidate>(base, a.keypoints);
-  f.level_counts = at<int>(base, a.level_counts);
-  f.output_slots = at<int>(base, a.output_slots);
-  f.stereo_sads = at<int>(base, a.stereo_sads);
-  f.output = base + a.output;
   f.out_stereo = p.out_stereo;
   f.stereo_capacity = p.stereo_capacity;
   for (int i = 0; i < p.images; ++i) {

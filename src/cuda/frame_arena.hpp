@@ -1,7 +1,7 @@
 #pragma once
-// One frame's device memory as one arena: every buffer at a byte offset computed from the frame
-// plan. The same layout serves the GPU (one cudaMalloc) and the host executor (one vector), and
-// bind_frame() turns a base address into the kernels' DeviceFrame.
+// One frame's device memory as one arena: every buffer the kernels use is a DeviceFrame pointer
+// into it, laid out from the frame plan's counts by one list (frame_arena.cpp). The same layout
+// serves the GPU (one cudaMalloc) and the host executor (one vector).
 #include <cstdint>
 #include <vector>
 
@@ -12,25 +12,25 @@
 namespace orbgpu::cuda {
 
 struct FrameArena {
-  // The tables, written once per plan: [0, tables_bytes).
-  long long levels, cells, xtaps, ytaps, stereo_scales, pattern;
-  long long tables_bytes;
-  // The image arena starts with the per-frame upload: FrameParams, then level 0 of each image.
-  long long image;
-  long long blurred, scores, slots, cell_counts, candidates, nodes, free_nodes, keys, scratch, selected;
-  long long expand, pending, pass_nodes, pass_ints, pass_best, keypoints, level_counts, output_slots;
-  long long stereo_sads;
-  // The per-frame download: plan.output_bytes from here.
-  long long output;
-  long long bytes;
+  long long tables_bytes = 0;   // [0, tables_bytes): the tables, written once per plan
+  long long image = 0;          // the image arena: FrameParams and level 0 first (the upload)
+  long long output = 0;         // the output region: plan.output_bytes (the download)
+  long long bytes = 0;
+  std::vector<long long> offsets;  // of every buffer, in the list's order
 };
 
 FrameArena layout_frame_arena(const FramePlan& plan);
 
-// The bytes of the table region, to copy to the arena's start once per plan.
+// The bytes of the table region (levels, cells, resize taps, stereo scales, BRIEF pattern).
 std::vector<std::uint8_t> frame_tables(const FramePlan& plan, const FrameArena& arena);
 
+// The kernels' view of an arena at `base` (device or host memory).
 DeviceFrame bind_frame(const FramePlan& plan, const FrameArena& arena, std::uint8_t* base,
                        const ExtractorConfig& config);
+
+// Where a bound frame's buffer lies in its arena.
+inline long long arena_offset(const void* buffer, const std::uint8_t* base) {
+  return static_cast<const std::uint8_t*>(buffer) - base;
+}
 
 }  // namespace orbgpu::cuda

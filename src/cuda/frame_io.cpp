@@ -96,26 +96,26 @@ std::vector<cv::Mat> read_pyramid(const FramePlan& plan, int image, const cv::Ma
   return levels;
 }
 
-PipelineSnapshot read_snapshot(const FramePlan& plan, const FrameArena& arena, const ArenaReader& read) {
+PipelineSnapshot read_snapshot(const FramePlan& plan, const DeviceFrame& frame, const std::uint8_t* base,
+                               const ArenaReader& read) {
   PipelineSnapshot snap;
-  const auto read_array = [&](auto* destination, long long offset, size_t count) {
-    if (count > 0) read(destination, offset, static_cast<long long>(count * sizeof(*destination)));
+  // Copies `count` elements starting at `first` (a pointer into the arena at `base`).
+  const auto read_array = [&](auto* destination, const auto* first, size_t count) {
+    if (count > 0) read(destination, arena_offset(first, base), static_cast<long long>(count * sizeof(*destination)));
   };
   std::vector<int> counts(plan.levels.size()), cell_counts(plan.cells.size());
-  read_array(counts.data(), arena.level_counts, counts.size());
-  read_array(cell_counts.data(), arena.cell_counts, cell_counts.size());
+  read_array(counts.data(), frame.level_counts, counts.size());
+  read_array(cell_counts.data(), frame.cell_counts, cell_counts.size());
   for (int l = 0; l < plan.nlevels; ++l) {
     const DeviceLevel& d = plan.level(0, l);
     cv::Mat scores(d.h, d.w, CV_16S);
-    read_array(scores.ptr<std::int16_t>(), arena.scores + 2LL * d.scores, static_cast<size_t>(d.w) * d.h);
+    read_array(scores.ptr<std::int16_t>(), frame.scores + d.scores, static_cast<size_t>(d.w) * d.h);
     snap.scores.push_back(scores);
     int n = 0;
     for (int c = 0; c < d.n_cells; ++c) n += cell_counts[d.first_cell + c];
     std::vector<arith::Candidate> cands(n), kps(counts[l]);
-    read_array(cands.data(), arena.candidates + static_cast<long long>(sizeof(arith::Candidate)) * d.candidates,
-               cands.size());
-    read_array(kps.data(), arena.keypoints + static_cast<long long>(sizeof(arith::Candidate)) * d.keypoints,
-               kps.size());
+    read_array(cands.data(), frame.candidates + d.candidates, cands.size());
+    read_array(kps.data(), frame.keypoints + d.keypoints, kps.size());
     snap.candidates.push_back(std::move(cands));
     snap.keypoints.push_back(std::move(kps));
   }

@@ -36,6 +36,8 @@ using ArenaReader = std::function<void(void* destination, long long offset, long
 // that is the same size (ORB-SLAM3 pads an ROI with the parent's neighbours).
 std::vector<cv::Mat> read_pyramid(const FramePlan& plan, int image, const cv::Mat& input,
                                   const std::uint8_t* image_arena);
-PipelineSnapshot read_snapshot(const FramePlan& plan, const FrameArena& arena, const ArenaReader& read);
+// `frame` is bound to the arena at `base`; the reader copies from arena offsets.
+PipelineSnapshot read_snapshot(const FramePlan& plan, const DeviceFrame& frame, const std::uint8_t* base,
+                               const ArenaReader& read);
 
 }  // namespace orbgpu::cuda

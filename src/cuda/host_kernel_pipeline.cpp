@@ -60,7 +60,7 @@ std::vector<cv::Mat> HostKernelPipeline::pyramid(int image) const {
 
 PipelineSnapshot HostKernelPipeline::snapshot() const {
   if (!have_plan_) return {};
-  return read_snapshot(plan_, layout_, reader());
+  return read_snapshot(plan_, frame_, arena_.data(), reader());
 }
 
 ArenaReader HostKernelPipeline::reader() const {
