@@ -42,6 +42,21 @@ class CudaExtractor::Impl {
     if (stream_) cudaStreamSynchronize(stream_->get());
   }
 
+  // The public submissions: the input checked, then queued.
+  void submit_mono(const cv::Mat& gray, LappingArea lapping) {
+    check_input_image(gray, "input image");
+    submit_host({gray}, {lapping}, false);
+  }
+  void submit_pair(const cv::Mat& left, const cv::Mat& right, LappingArea left_lapping, LappingArea right_lapping) {
+    check_input_image(left, "left image");
+    check_input_image(right, "right image");
+    submit_host({left, right}, {left_lapping, right_lapping}, true);
+  }
+  void submit_pair(const cv::Mat& left, const cv::Mat& right, const StereoCalibration& calibration) {
+    check_stereo_input(left, right, calibration);
+    submit_host({left, right}, {LappingArea{0, 0}, LappingArea{0, 0}}, true, &calibration);
+  }
+
   // `calibration` (stereo only, may be null) asks for stereo matching of the pair.
   void submit_host(const std::vector<cv::Mat>& images, const std::vector<LappingArea>& laps,
                    bool stereo, const StereoCalibration* calibration = nullptr) {
@@ -51,11 +66,10 @@ class CudaExtractor::Impl {
     ensure_plan(sizes);
     cuda::write_frame_input(plan_, cuda::frame_params(laps, calibration), images, staging_.get());
     matching_ = calibration != nullptr;
-    for (int i = 0; i < plan_.images; ++i) last_input_[i] = images[i];
+    last_input_ = images;
     ORBGPU_CUDA_CHECK(cudaMemcpyAsync(arena_.get() + arena_layout_.image, staging_.get(), plan_.input_bytes,
                                       cudaMemcpyHostToDevice, stream()));
-    graph_.launch(stream());
-    pyramid_downloaded_ = false;
+    launch_frame();
     pending_ = stereo ? Pending::Stereo : Pending::Mono;
   }
 
@@ -79,9 +93,8 @@ class CudaExtractor::Impl {
                                       stream()));
     ORBGPU_CUDA_CHECK(cudaMemcpy2DAsync(image_arena + d.pixels, d.w, image.data, image.pitch,
                                         d.w, d.h, cudaMemcpyDeviceToDevice, stream()));
-    last_input_[0] = cv::Mat();
-    graph_.launch(stream());
-    pyramid_downloaded_ = false;
+    last_input_.assign(1, cv::Mat());  // no host image to take level 0's border from
+    launch_frame();
     pending_ = Pending::Mono;
   }
 
@@ -97,6 +110,7 @@ class CudaExtractor::Impl {
     return out;
   }
 
+  Features collect_mono() { return std::move(collect(false)[0]); }
   StereoFeatures collect_stereo() {
     std::vector<Features> f = collect(true);
     return StereoFeatures{std::move(f[0]), std::move(f[1]), matches()};
@@ -113,7 +127,6 @@ class CudaExtractor::Impl {
 
   std::vector<cv::Mat> pyramid(int image) const {
     if (!have_plan_) return {};
-    if (image < 0 || image >= plan_.images) throw std::out_of_range("orbgpu: no such image in the last frame");
     synchronize();
     // One copy of the whole image arena per frame, into reused pinned memory; padding on the host.
     if (!pyramid_downloaded_) {
@@ -122,7 +135,7 @@ class CudaExtractor::Impl {
       ORBGPU_CUDA_CHECK(cudaStreamSynchronize(stream()));
       pyramid_downloaded_ = true;
     }
-    return cuda::read_pyramid(plan_, image, last_input_[image], pyramid_host_.get());
+    return cuda::read_pyramid(plan_, image, last_input_, pyramid_host_.get());
   }
 
   cudaStream_t stream() const { return stream_->get(); }
@@ -135,7 +148,7 @@ class CudaExtractor::Impl {
     return cuda::read_snapshot(plan_, frame_, arena_.get(), reader());
   }
 
- // Held by every public call of CudaExtractor (docs/threading.md).
+  // Held by every public call of CudaExtractor (docs/threading.md).
   ExclusiveUse in_use{"orbgpu::CudaExtractor"};
 
  private:
@@ -151,6 +164,12 @@ class CudaExtractor::Impl {
       ORBGPU_CUDA_CHECK(cudaMemcpy(destination, arena_.get() + offset, static_cast<size_t>(bytes),
                                    cudaMemcpyDeviceToHost));
     };
+  }
+
+  // Runs the frame's graph; the pyramid copy of the last frame is then stale.
+  void launch_frame() {
+    graph_.launch(stream());
+    pyramid_downloaded_ = false;
   }
 
   void begin_submission() {
@@ -281,7 +300,7 @@ class CudaExtractor::Impl {
   bool have_plan_ = false;
   Pending pending_ = Pending::None;
   bool matching_ = false;
-  cv::Mat last_input_[cuda::kMaxImages];
+  std::vector<cv::Mat> last_input_;  // the host images of the last frame (level 0's border)
 
   cuda::FrameArena arena_layout_{};
   DeviceBuffer<std::uint8_t> arena_;
@@ -304,34 +323,29 @@ CudaExtractor& CudaExtractor::operator=(CudaExtractor&&) noexcept = default;
 // under one hold, so another thread cannot slip in between.
 Features CudaExtractor::extract(const cv::Mat& gray, LappingArea lapping) {
   const ExclusiveUse::Scope in_use(impl_->in_use);
-  check_input_image(gray, "input image");
-  impl_->submit_host({gray}, {lapping}, false);
-  return std::move(impl_->collect(false)[0]);
+  impl_->submit_mono(gray, lapping);
+  return impl_->collect_mono();
 }
 Features CudaExtractor::extract(const DeviceImage& image, LappingArea lapping) {
   const ExclusiveUse::Scope in_use(impl_->in_use);
   impl_->submit_device(image, lapping);
-  return std::move(impl_->collect(false)[0]);
+  return impl_->collect_mono();
 }
 StereoFeatures CudaExtractor::extract_stereo(const cv::Mat& left, const cv::Mat& right,
                                              LappingArea left_lapping, LappingArea right_lapping) {
   const ExclusiveUse::Scope in_use(impl_->in_use);
-  check_input_image(left, "left image");
-  check_input_image(right, "right image");
-  impl_->submit_host({left, right}, {left_lapping, right_lapping}, true);
+  impl_->submit_pair(left, right, left_lapping, right_lapping);
   return impl_->collect_stereo();
 }
 StereoFeatures CudaExtractor::extract_stereo(const cv::Mat& left, const cv::Mat& right,
                                              const StereoCalibration& calibration) {
   const ExclusiveUse::Scope in_use(impl_->in_use);
-  check_stereo_input(left, right, calibration);
-  impl_->submit_host({left, right}, {LappingArea{0, 0}, LappingArea{0, 0}}, true, &calibration);
+  impl_->submit_pair(left, right, calibration);
   return impl_->collect_stereo();
 }
 void CudaExtractor::submit(const cv::Mat& gray, LappingArea lapping) {
   const ExclusiveUse::Scope in_use(impl_->in_use);
-  check_input_image(gray, "input image");
-  impl_->submit_host({gray}, {lapping}, false);
+  impl_->submit_mono(gray, lapping);
 }
 void CudaExtractor::submit(const DeviceImage& image, LappingArea lapping) {
   const ExclusiveUse::Scope in_use(impl_->in_use);
@@ -340,20 +354,17 @@ void CudaExtractor::submit(const DeviceImage& image, LappingArea lapping) {
 void CudaExtractor::submit_stereo(const cv::Mat& left, const cv::Mat& right,
                                   LappingArea left_lapping, LappingArea right_lapping) {
   const ExclusiveUse::Scope in_use(impl_->in_use);
-  check_input_image(left, "left image");
-  check_input_image(right, "right image");
-  impl_->submit_host({left, right}, {left_lapping, right_lapping}, true);
+  impl_->submit_pair(left, right, left_lapping, right_lapping);
 }
 void CudaExtractor::submit_stereo(const cv::Mat& left, const cv::Mat& right,
                                   const StereoCalibration& calibration) {
   const ExclusiveUse::Scope in_use(impl_->in_use);
-  check_stereo_input(left, right, calibration);
-  impl_->submit_host({left, right}, {LappingArea{0, 0}, LappingArea{0, 0}}, true, &calibration);
+  impl_->submit_pair(left, right, calibration);
 }
 bool CudaExtractor::pending() const { return impl_->pending(); }
 Features CudaExtractor::collect() {
   const ExclusiveUse::Scope in_use(impl_->in_use);
-  return std::move(impl_->collect(false)[0]);
+  return impl_->collect_mono();
 }
 StereoFeatures CudaExtractor::collect_stereo() {
   const ExclusiveUse::Scope in_use(impl_->in_use);

@@ -77,9 +77,10 @@ StereoMatches read_matches(const FramePlan& plan, const std::uint8_t* output) {
   return m;
 }
 
-std::vector<cv::Mat> read_pyramid(const FramePlan& plan, int image, const cv::Mat& input,
+std::vector<cv::Mat> read_pyramid(const FramePlan& plan, int image, const std::vector<cv::Mat>& inputs,
                                   const std::uint8_t* image_arena) {
   if (image < 0 || image >= plan.images) throw std::out_of_range("orbgpu: no such image in the last frame");
+  const cv::Mat& input = inputs.at(static_cast<size_t>(image));
   constexpr int pad = arith::kEdgeThreshold;
   std::vector<cv::Mat> levels(plan.nlevels);
   for (int l = 0; l < plan.nlevels; ++l) {

@@ -32,9 +32,10 @@ StereoMatches read_matches(const FramePlan& plan, const std::uint8_t* output);
 using ArenaReader = std::function<void(void* destination, long long offset, long long bytes)>;
 
 // The pyramid of image `image`, padded as ORB-SLAM3's mvImagePyramid, from a host copy of the
-// image arena (plan.image_bytes); level 0 of a host input takes its border from `input` when
-// that is the same size (ORB-SLAM3 pads an ROI with the parent's neighbours).
-std::vector<cv::Mat> read_pyramid(const FramePlan& plan, int image, const cv::Mat& input,
+// image arena (plan.image_bytes). `inputs` are the frame's host images (empty Mats for device
+// input): level 0 takes its border from the input when that is the same size (ORB-SLAM3 pads an
+// ROI with the parent's neighbours). Throws std::out_of_range for an image the frame lacks.
+std::vector<cv::Mat> read_pyramid(const FramePlan& plan, int image, const std::vector<cv::Mat>& inputs,
                                   const std::uint8_t* image_arena);
 // `frame` is bound to the arena at `base`; the reader copies from arena offsets.
 PipelineSnapshot read_snapshot(const FramePlan& plan, const DeviceFrame& frame, const std::uint8_t* base,

@@ -54,8 +54,7 @@ StereoFeatures HostKernelPipeline::extract_stereo(const cv::Mat& left, const cv:
 
 std::vector<cv::Mat> HostKernelPipeline::pyramid(int image) const {
   if (!have_plan_) return {};
-  if (image < 0 || image >= plan_.images) throw std::out_of_range("orbgpu: no such image in the last frame");
-  return read_pyramid(plan_, image, last_input_[static_cast<size_t>(image)], arena_.data() + layout_.image);
+  return read_pyramid(plan_, image, last_input_, arena_.data() + layout_.image);
 }
 
 PipelineSnapshot HostKernelPipeline::snapshot() const {
@@ -103,15 +102,12 @@ void HostKernelPipeline::run_stages() {
   const auto blur = [&] {
     exec::run_blocks(kernels::blur_shape(plan_), order_, [&](const HostBlock& b) { kernels::blur_block(b, f); });
   };
-  for (int l = 1; l < plan_.nlevels; ++l) {
-    const exec::LaunchShape shape = kernels::resize_shape(plan_, l);
-    if (shape.blocks() > 0)
-      exec::run_blocks(shape, order_, [&](const HostBlock& b) { kernels::resize_level_block(b, f, l); });
-  }
+  // An empty grid (a level of no pixels, no cells, a mono frame's stereo stage) runs no block.
+  for (int l = 1; l < plan_.nlevels; ++l)
+    exec::run_blocks(kernels::resize_shape(plan_, l), order_, [&](const HostBlock& b) { kernels::resize_level_block(b, f, l); });
   if (reverse) blur();
   exec::run_blocks(kernels::fast_score_shape(plan_), order_, [&](const HostBlock& b) { kernels::fast_score_block(b, f); });
-  if (!plan_.cells.empty())
-    exec::run_blocks(kernels::fast_cell_shape(plan_), order_, [&](const HostBlock& b) { kernels::fast_cell_block(b, f); });
+  exec::run_blocks(kernels::fast_cell_shape(plan_), order_, [&](const HostBlock& b) { kernels::fast_cell_block(b, f); });
   const exec::LaunchShape octree = kernels::octree_shape(plan_, parallel_octree_);
   if (parallel_octree_) {
     run_with_shared<kernels::OctreePassShared>(octree, order_, [&](const HostBlock& b, kernels::OctreePassShared& s) {
@@ -124,17 +120,13 @@ void HostKernelPipeline::run_stages() {
   }
   if (!reverse) blur();
   exec::run_blocks(kernels::output_slots_shape(plan_), order_, [&](const HostBlock& b) { kernels::output_slots_block(b, f); });
-  const exec::LaunchShape describe = kernels::describe_shape(plan_);
-  if (describe.blocks() > 0)
-    exec::run_blocks(describe, order_, [&](const HostBlock& b) { kernels::describe_block(b, f, plan_.keypoint_count); });
-  const exec::LaunchShape match = kernels::stereo_match_shape(plan_);
-  if (match.blocks() > 0) {
-    exec::run_blocks(match, order_, [&](const HostBlock& b) { kernels::stereo_match_block(b, f); });
-    run_with_shared<kernels::StereoMedianShared>(kernels::stereo_median_shape(plan_), order_,
-                                                 [&](const HostBlock& b, kernels::StereoMedianShared& s) {
-                                                   kernels::stereo_median_block(b, s, f);
-                                                 });
-  }
+  exec::run_blocks(kernels::describe_shape(plan_), order_,
+                   [&](const HostBlock& b) { kernels::describe_block(b, f, plan_.keypoint_count); });
+  exec::run_blocks(kernels::stereo_match_shape(plan_), order_, [&](const HostBlock& b) { kernels::stereo_match_block(b, f); });
+  run_with_shared<kernels::StereoMedianShared>(kernels::stereo_median_shape(plan_), order_,
+                                               [&](const HostBlock& b, kernels::StereoMedianShared& s) {
+                                                 kernels::stereo_median_block(b, s, f);
+                                               });
 }
 
 }  // namespace orbgpu::cuda

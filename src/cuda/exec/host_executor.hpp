@@ -124,7 +124,7 @@ class HostBlock {
   ThreadOrder order_;
 };
 
-// Runs body(block) for every block of `shape`.
+// Runs body(block) for every block of `shape` (none for an empty grid).
 template <class Body>
 void run_blocks(const LaunchShape& shape, ThreadOrder order, Body&& body) {
   const Index3 g = shape.grid;
