@@ -13,7 +13,7 @@ jobs=$(nproc)
 
 cmake -S . -B build-dev -DCMAKE_CUDA_ARCHITECTURES=90 -DBUILD_SHARED_LIBS=ON -DORBGPU_BUILD_SYNTH=OFF \
   -DORBGPU_BUILD_TOOLS=ON -DORBGPU_IMAGE_CODECS=OFF > /dev/null
-programs=(orbgpu_cuda_tests orbgpu_bench orbgpu_orbslam3_device_tests orbgpu-agree orbgpu_soak)
+programs=(orbgpu_cuda_tests orbgpu_bench orbgpu_orbslam3_device_tests orbgpu-agree orbgpu_soak orbgpu-slam)
 make -C build-dev -j"$jobs" "${programs[@]}" > /dev/null
 rm -rf .device
 "$bundle" -o .device "${programs[@]/#/build-dev/bin/}"
@@ -31,9 +31,10 @@ if [[ ! -f .devdata/stereo.tar.xz ]]; then
   tar cJf .devdata/stereo.tar.xz -C .devdata/stereo .
 fi
 if [[ ! -f .devdata/euroc.tar.xz ]]; then
-  # Half a second of the fast preset, stereo; its PNG frames become PGM (data.csv renamed to match).
+  # Three seconds of the handheld preset at 10 Hz, stereo, long enough for SLAM to map and track;
+  # its PNG frames become PGM (data.csv renamed to match). 60 images: what the 64 MiB carry allows.
   scratch=$(mktemp -d)
-  build/bin/orbgpu-synth -o "$scratch" --duration 0.5 --preset drone > /dev/null
+  build/bin/orbgpu-synth -o "$scratch" --duration 3 --rate 10 --seed 1 --preset handheld > /dev/null
   rm -rf .devdata/euroc && mkdir -p .devdata/euroc && cp -r "$scratch/mav0" .devdata/euroc/
   for cam in cam0 cam1; do
     dir=.devdata/euroc/mav0/$cam
