@@ -248,12 +248,11 @@ class CudaExtractor::Impl {
     submit_host(images, laps, images.size() == 2, calibration);
     collect(images.size() == 2);  // plans, allocates and warms up
     begin_submission();
-    std::vector<std::pair<std::string, cudaEvent_t>> events;
+    std::vector<std::pair<std::string, cuda::Event>> events;
     auto record = [&](const char* name) {
-      cudaEvent_t e;
-      ORBGPU_CUDA_CHECK(cudaEventCreate(&e));
-      ORBGPU_CUDA_CHECK(cudaEventRecord(e, stream()));
-      events.emplace_back(name, e);
+      cuda::Event e(cuda::Event::Timing::On);
+      ORBGPU_CUDA_CHECK(cudaEventRecord(e.get(), stream()));
+      events.emplace_back(name, std::move(e));
     };
     record("start");
     ORBGPU_CUDA_CHECK(cudaMemcpyAsync(arena_.get() + arena_layout_.image, staging_.get(), plan_.input_bytes,
@@ -265,10 +264,9 @@ class CudaExtractor::Impl {
     std::vector<std::pair<std::string, float>> out;
     for (size_t i = 1; i < events.size(); ++i) {
       float ms = 0;
-      ORBGPU_CUDA_CHECK(cudaEventElapsedTime(&ms, events[i - 1].second, events[i].second));
+      ORBGPU_CUDA_CHECK(cudaEventElapsedTime(&ms, events[i - 1].second.get(), events[i].second.get()));
       out.emplace_back(events[i].first, ms);
     }
-    for (auto& e : events) cudaEventDestroy(e.second);
     return out;
   }
 

@@ -82,15 +82,26 @@ class Stream {
   cudaStream_t s_ = nullptr;
 };
 
-// An event for ordering work between streams (no timing).
+// An event for ordering work between streams, or with `Timing::On` for cudaEventElapsedTime.
 class Event {
  public:
-  Event() { ORBGPU_CUDA_CHECK(cudaEventCreateWithFlags(&e_, cudaEventDisableTiming)); }
+  enum class Timing { Off, On };
+  explicit Event(Timing timing = Timing::Off) {
+    ORBGPU_CUDA_CHECK(cudaEventCreateWithFlags(&e_, timing == Timing::On ? cudaEventDefault : cudaEventDisableTiming));
+  }
   ~Event() {
     if (e_) cudaEventDestroy(e_);
   }
   Event(const Event&) = delete;
   Event& operator=(const Event&) = delete;
+  Event(Event&& o) noexcept : e_(std::exchange(o.e_, nullptr)) {}
+  Event& operator=(Event&& o) noexcept {
+    if (this != &o) {
+      if (e_) cudaEventDestroy(e_);
+      e_ = std::exchange(o.e_, nullptr);
+    }
+    return *this;
+  }
   cudaEvent_t get() const { return e_; }
 
  private:
