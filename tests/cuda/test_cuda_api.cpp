@@ -1,6 +1,7 @@
 // On a GPU: stereo batching, asynchronous use, device input, pyramid access, concurrency.
 #include <cuda_runtime.h>
 
+#include <memory>
 #include <thread>
 
 #include "cuda_test_support.hpp"
@@ -59,13 +60,14 @@ TEST(CudaApi, AsynchronousSubmitAndCollect) {
 TEST(CudaApi, DeviceMemoryInput) {
   ORBGPU_REQUIRE_GPU();
   const cv::Mat a = textured_image(753, 481, 8);
-  std::uint8_t* d = nullptr;
+  void* raw = nullptr;
   size_t pitch = 0;
-  ASSERT_EQ(cudaMallocPitch(reinterpret_cast<void**>(&d), &pitch, a.cols, a.rows), cudaSuccess);
+  ASSERT_EQ(cudaMallocPitch(&raw, &pitch, a.cols, a.rows), cudaSuccess);
+  const std::unique_ptr<void, cudaError_t (*)(void*)> owner(raw, cudaFree);
+  auto* d = static_cast<std::uint8_t*>(raw);
   ASSERT_EQ(cudaMemcpy2D(d, pitch, a.data, a.step, a.cols, a.rows, cudaMemcpyHostToDevice), cudaSuccess);
   CudaExtractor gpu;
   const Features f = gpu.extract(DeviceImage{d, pitch, a.cols, a.rows}, {0, 0});
-  cudaFree(d);
   EXPECT_EQ(first_difference(reference_dump(a, {0, 0}), dump_of(f, a.size())), "");
   EXPECT_THROW(gpu.extract(DeviceImage{nullptr, 100, 100, 100}), std::invalid_argument);
   EXPECT_THROW(gpu.extract(DeviceImage{d, 10, 100, 100}), std::invalid_argument);
