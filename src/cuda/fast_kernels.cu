@@ -7,7 +7,10 @@
 namespace orbgpu::cuda {
 namespace {
 
-__global__ void fast_score_kernel(DeviceFrame f) { kernels::fast_score_block(exec::DeviceBlock{}, f); }
+__global__ void __launch_bounds__(kernels::kTileW* kernels::kTileH) fast_score_kernel(DeviceFrame f) {
+  __shared__ kernels::FastScoreShared shared;
+  kernels::fast_score_block(exec::DeviceBlock{}, shared, f);
+}
 __global__ void __launch_bounds__(kernels::kCellThreads) fast_cell_kernel(DeviceFrame f) {
   kernels::fast_cell_block(exec::DeviceBlock{}, f);
 }

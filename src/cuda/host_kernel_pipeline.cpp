@@ -106,7 +106,10 @@ void HostKernelPipeline::run_stages() {
   for (int l = 1; l < plan_.nlevels; ++l)
     exec::run_blocks(kernels::resize_shape(plan_, l), order_, [&](const HostBlock& b) { kernels::resize_level_block(b, f, l); });
   if (reverse) blur();
-  exec::run_blocks(kernels::fast_score_shape(plan_), order_, [&](const HostBlock& b) { kernels::fast_score_block(b, f); });
+  run_with_shared<kernels::FastScoreShared>(kernels::fast_score_shape(plan_), order_,
+                                            [&](const HostBlock& b, kernels::FastScoreShared& s) {
+                                              kernels::fast_score_block(b, s, f);
+                                            });
   exec::run_blocks(kernels::fast_cell_shape(plan_), order_, [&](const HostBlock& b) { kernels::fast_cell_block(b, f); });
   const exec::LaunchShape octree = kernels::octree_shape(plan_, parallel_octree_);
   if (parallel_octree_) {

@@ -80,12 +80,9 @@ void fast_window(const cv::Mat& window, int threshold, std::vector<arith::Candid
   const int t = arith::fast_clamp_threshold(threshold);
   std::vector<int> scores(static_cast<size_t>(cw) * ch, 0);
   const int pitch = static_cast<int>(window.step);
-  // Pixels that cannot be corners at t get a score below t: suppression treats them as 0.
   for (int v = zone.y0; v <= zone.y1; ++v)
-    for (int u = zone.x0; u <= zone.x1; ++u) {
-      const std::uint8_t* p = window.ptr<std::uint8_t>(v) + u;
-      scores[v * cw + u] = arith::fast_may_be_corner(p, pitch, t) ? arith::fast_score(p, pitch) : -1000;
-    }
+    for (int u = zone.x0; u <= zone.x1; ++u)
+      scores[v * cw + u] = arith::fast_screened_score(window.ptr<std::uint8_t>(v) + u, pitch, t);
   for (int v = zone.y0; v <= zone.y1; ++v)
     for (int u = zone.x0; u <= zone.x1; ++u)
       if (arith::fast_keep(scores.data(), cw, u, v, zone, t))

@@ -1,5 +1,6 @@
 #include "support/pipeline_stages.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -83,11 +84,14 @@ void expect_stages_match_host(const cv::Mat& img, const ExtractorConfig& config,
     padded.adjustROI(pad, pad, pad, pad);
     ASSERT_EQ(padded.size(), padded_ref.size()) << "padded pyramid level " << l;
     ASSERT_EQ(cv::norm(padded_ref, padded, cv::NORM_INF), 0.0) << "border of pyramid level " << l;
+    // The pipeline keeps scores only where they can decide: screened at the lower threshold.
+    const int screen = std::min(arith::fast_clamp_threshold(config.ini_th_fast),
+                                arith::fast_clamp_threshold(config.min_th_fast));
     int score_mismatches = 0;
     std::string first;
     for (int y = 3; y < level.rows - 3; ++y)
       for (int x = 3; x < level.cols - 3; ++x) {
-        const int h = arith::fast_score(level.ptr(y) + x, static_cast<int>(level.step));
+        const int h = arith::fast_screened_score(level.ptr(y) + x, static_cast<int>(level.step), screen);
         const int d = snap.scores[l].at<std::int16_t>(y, x);
         if (h != d && score_mismatches++ == 0)
           first = "(" + std::to_string(x) + "," + std::to_string(y) + ") host " + std::to_string(h) + " pipeline " + std::to_string(d);

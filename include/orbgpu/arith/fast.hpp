@@ -64,6 +64,16 @@ ORBGPU_HD inline bool fast_may_be_corner(const std::uint8_t* p, int pitch, int t
          (d8 && d12) || (d12 && d0);
 }
 
+// Score-map value of a pixel that fails fast_may_be_corner(): below every score fast_keep()
+// accepts, so suppression treats it as 0 at the screened threshold and every higher one.
+inline constexpr int kNotACorner = -1000;
+
+// fast_score() where the pixel may be a corner at threshold t, kNotACorner where it cannot be
+// one at t or above (fast_score() < t there): equal to fast_score() for every decision at t' >= t.
+ORBGPU_HD inline int fast_screened_score(const std::uint8_t* p, int pitch, int t) {
+  return fast_may_be_corner(p, pitch, t) ? fast_score(p, pitch) : kNotACorner;
+}
+
 // A rectangle of tested pixels [x0, x1] x [y0, y1] (inclusive), in one coordinate frame.
 struct PixelZone {
   int x0, y0, x1, y1;

@@ -1,5 +1,5 @@
 #pragma once
-// FAST scores per pixel, then per cell the suppression with the ini/min threshold fallback and
+// Screened FAST scores per pixel, then per cell the suppression with the ini/min threshold fallback and
 // compaction in ORB-SLAM3's candidate order (row-major within the cell's zone).
 #include "../device_frame.hpp"
 #include "../exec/execution.hpp"
@@ -12,21 +12,51 @@ inline constexpr int kCellThreads = 256;
 
 inline exec::LaunchShape fast_score_shape(const FramePlan& plan) { return blur_shape(plan); }
 
+// The lower of the two thresholds a cell may use: scores below it decide nothing.
+ORBGPU_HD inline int fast_screen_threshold(const DeviceFrame& f) {
+  return arith::imin(arith::fast_clamp_threshold(f.ini_threshold), arith::fast_clamp_threshold(f.min_threshold));
+}
+
+struct FastScoreShared {
+  int pixel[kTileW * kTileH];  // the tile's pixels that pass the four-pixel screen
+};
+
+// The screened score map (arith::fast_screened_score at fast_screen_threshold). Most pixels fail
+// the four-pixel screen; the tile's survivors are compacted so that whole warps score them.
 template <class Block>
-ORBGPU_KERNEL void fast_score_block(const Block& b, const DeviceFrame& f) {
+ORBGPU_KERNEL void fast_score_block(const Block& b, FastScoreShared& s, const DeviceFrame& f) {
   const exec::Index3 blk = b.block_index();
-  const DeviceLevel& d = f.levels[blk.z];
-  b.each([&](int t) {
+  if (blk.x == 0 && blk.y == 0 && blk.z == 0) {
     // The first kernel of a frame clears the error words the later kernels may raise.
-    if (blk.x == 0 && blk.y == 0 && blk.z == 0 && t < f.images)
-      reinterpret_cast<OutHeader*>(f.output + f.out_header[t])->pad[0] = kNoError;
+    b.each([&](int t) {
+      if (t < f.images) reinterpret_cast<OutHeader*>(f.output + f.out_header[t])->pad[0] = kNoError;
+    });
+  }
+  const DeviceLevel& d = f.levels[blk.z];
+  if (tile_x(blk, 0) >= d.w || tile_y(blk, 0) >= d.h) return;  // the tile lies beyond this level
+  const int screen = fast_screen_threshold(f);
+  const std::uint8_t* level = f.image_arena + d.pixels;
+  std::int16_t* scores = f.scores + d.scores;
+  exec::Local<Block, int> candidate(b), offset(b);
+  b.each([&](int t) {
     const int x = tile_x(blk, t), y = tile_y(blk, t);
+    candidate[t] = 0;
     if (x >= d.w || y >= d.h) return;
-    int s = 0;
-    if (x >= arith::kFastRadius && x < d.w - arith::kFastRadius && y >= arith::kFastRadius &&
-        y < d.h - arith::kFastRadius)
-      s = arith::fast_score(f.image_arena + d.pixels + static_cast<long long>(y) * d.w + x, d.w);
-    f.scores[d.scores + static_cast<long long>(y) * d.w + x] = static_cast<std::int16_t>(s);
+    const long long at = static_cast<long long>(y) * d.w + x;
+    const bool interior = x >= arith::kFastRadius && x < d.w - arith::kFastRadius && y >= arith::kFastRadius &&
+                          y < d.h - arith::kFastRadius;
+    candidate[t] = interior && arith::fast_may_be_corner(level + at, d.w, screen);
+    scores[at] = static_cast<std::int16_t>(interior ? arith::kNotACorner : 0);
+  });
+  const int n = b.exclusive_sum(candidate, offset);
+  b.each([&](int t) {
+    if (candidate[t]) s.pixel[offset[t]] = t;
+  });
+  b.each([&](int t) {
+    if (t >= n) return;
+    const int x = tile_x(blk, s.pixel[t]), y = tile_y(blk, s.pixel[t]);
+    const long long at = static_cast<long long>(y) * d.w + x;
+    scores[at] = static_cast<std::int16_t>(arith::fast_score(level + at, d.w));
   });
 }
 
