@@ -13,10 +13,13 @@ jobs=$(nproc)
 
 cmake -S . -B build-dev -DCMAKE_CUDA_ARCHITECTURES=90 -DBUILD_SHARED_LIBS=ON -DORBGPU_BUILD_SYNTH=OFF \
   -DORBGPU_BUILD_TOOLS=ON -DORBGPU_IMAGE_CODECS=OFF > /dev/null
-programs=(orbgpu_cuda_tests orbgpu_bench orbgpu_orbslam3_device_tests orbgpu-agree orbgpu_soak orbgpu-slam)
+programs=(orbgpu_cuda_tests orbgpu_bench orbgpu_orbslam3_device_tests orbgpu_threading_tests orbgpu-agree orbgpu_soak
+          orbgpu-slam)
 make -C build-dev -j"$jobs" "${programs[@]}" > /dev/null
 rm -rf .device
-"$bundle" -o .device "${programs[@]/#/build-dev/bin/}"
+paths=()  # tools and some tests land in bin/, other tests beside their CMakeLists
+for p in "${programs[@]}"; do paths+=("$(find build-dev/bin build-dev/tests -name "$p" -type f -perm -u+x | head -1)"); done
+"$bundle" -o .device "${paths[@]}"
 
 mkdir -p .devdata
 if [[ ! -f .devdata/images.tar.xz ]]; then

@@ -36,6 +36,10 @@ if wants tests; then
     timeout 30 .device/run orbgpu_orbslam3_device_tests --gtest_brief=1 > "$out/adapter_tests.log" 2>&1
     echo "adapter tests exit: $?"; grep -E "Failure|FAILED|PASSED|SKIPPED|tests ran" "$out/adapter_tests.log" | cut -c1-240 | head -20
   fi
+  if [[ -x .device/bin/orbgpu_threading_tests ]]; then  # the threading contract with the Cuda backend
+    timeout 60 .device/run orbgpu_threading_tests --gtest_brief=1 > "$out/threading_tests.log" 2>&1
+    echo "threading tests exit: $?"; grep -E "Failure|FAILED|PASSED|SKIPPED|tests ran" "$out/threading_tests.log" | cut -c1-240 | head -20
+  fi
 fi
 if wants sequential; then  # the one-thread quadtree kernel that ORBGPU_OCTREE=sequential selects
   ORBGPU_OCTREE=sequential timeout 30 .device/run orbgpu_cuda_tests --gtest_filter='CudaStages.*:CudaApi.Stereo*' \
