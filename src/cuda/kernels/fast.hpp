@@ -46,7 +46,7 @@ ORBGPU_KERNEL void fast_score_block(const Block& b, FastScoreShared& s, const De
     const bool interior = x >= arith::kFastRadius && x < d.w - arith::kFastRadius && y >= arith::kFastRadius &&
                           y < d.h - arith::kFastRadius;
     candidate[t] = interior && arith::fast_may_be_corner(level + at, d.w, screen);
-    scores[at] = static_cast<std::int16_t>(interior ? arith::kNotACorner : 0);
+    if (!candidate[t]) scores[at] = static_cast<std::int16_t>(interior ? arith::kNotACorner : 0);
   });
   const int n = b.exclusive_sum(candidate, offset);
   b.each([&](int t) {
