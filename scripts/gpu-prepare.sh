@@ -12,14 +12,18 @@ bundle=${ORBGPU_DEVICE_BUNDLE:-scripts/device-bundle}
 jobs=$(nproc)
 
 cmake -S . -B build-dev -DCMAKE_CUDA_ARCHITECTURES=90 -DBUILD_SHARED_LIBS=ON -DORBGPU_BUILD_SYNTH=OFF \
-  -DORBGPU_BUILD_TOOLS=ON -DORBGPU_IMAGE_CODECS=OFF > /dev/null
+  -DORBGPU_BUILD_TOOLS=ON -DORBGPU_IMAGE_CODECS=OFF -DORBGPU_VOCAB_IMAGE_DIR="$PWD/build-dev/no-vocabulary-images" > /dev/null
 programs=(orbgpu_cuda_tests orbgpu_bench orbgpu_orbslam3_device_tests orbgpu_threading_tests orbgpu-agree orbgpu_soak
           orbgpu-slam)
 make -C build-dev -j"$jobs" "${programs[@]}" > /dev/null
 rm -rf .device
 paths=()  # tools and some tests land in bin/, other tests beside their CMakeLists
 for p in "${programs[@]}"; do paths+=("$(find build-dev/bin build-dev/tests -name "$p" -type f -perm -u+x | head -1)"); done
-"$bundle" -o .device "${paths[@]}"
+# Without image codecs build-dev cannot train the default vocabulary (JPEG photos): the bundle
+# carries build/'s, and the device's SLAM runs name it (--vocabulary .device/data/orbgpu-default-vocabulary.bin).
+vocabulary=build/share/orbgpu/orbgpu-default-vocabulary.bin
+[[ -f $vocabulary ]] || { echo "gpu-prepare: $vocabulary missing: build build/ first (scripts/test.sh)" >&2; exit 1; }
+"$bundle" -o .device -d "$vocabulary" "${paths[@]}"
 
 mkdir -p .devdata
 if [[ ! -f .devdata/images.tar.xz ]]; then

@@ -44,22 +44,28 @@ if wants agree && [[ -x .device/bin/orbgpu-agree && -d /tmp/orbgpu-seq/euroc ]];
     --json "$out/agree_folder.json" --out-dir "$out/agree_folder" > "$out/agree_folder.log" 2>&1
   echo "orbgpu-agree folder (cuda vs reference) exit: $?"; tail -4 "$out/agree_folder.log"
 fi
-if wants slam && [[ -x .device/bin/orbgpu-slam && -d /tmp/orbgpu-seq/euroc ]]; then
+if wants slam && [[ -x .device/bin/orbgpu-slam && -d ${SLAM_SEQUENCE:-/tmp/orbgpu-seq/euroc} ]]; then
   # Sequential mode: the Cuda backend's trajectory must be byte-identical to the Reference's.
   # Then both pipelined (extraction of frame k+1 beside tracking of frame k) for their timing.
-  for mode in sequential pipelined; do
-    flag=(); [[ $mode == sequential ]] && flag=(--sequential)
-    for b in reference cuda; do
-      timeout 60 .device/run orbgpu-slam /tmp/orbgpu-seq/euroc --out "$out/slam_${mode}_$b" "${flag[@]}" --backend $b \
-        --gt --quiet > "$out/slam_${mode}_$b.log" 2>&1
-      echo "orbgpu-slam $mode $b exit: $?"; tail -2 "$out/slam_${mode}_$b.log" | cut -c1-300
+  # The bundle carries build/'s default vocabulary (build-dev cannot train it): loop closing runs.
+  vocabulary=(); [[ -f .device/data/orbgpu-default-vocabulary.bin ]] && vocabulary=(--vocabulary .device/data/orbgpu-default-vocabulary.bin)
+  seq=${SLAM_SEQUENCE:-/tmp/orbgpu-seq/euroc}
+  for slam_mode in stereo stereo-inertial; do
+    for mode in sequential pipelined; do
+      flag=(); [[ $mode == sequential ]] && flag=(--sequential)
+      for b in reference cuda; do
+        run="slam_${slam_mode}_${mode}_$b"
+        timeout 60 .device/run orbgpu-slam "$seq" --out "$out/$run" --mode $slam_mode "${flag[@]}" --backend $b \
+          "${vocabulary[@]}" --gt --quiet > "$out/$run.log" 2>&1
+        echo "orbgpu-slam $slam_mode $mode $b exit: $?"; tail -2 "$out/$run.log" | cut -c1-300
+      done
     done
+    if cmp "$out/slam_${slam_mode}_sequential_reference/CameraTrajectory.txt" "$out/slam_${slam_mode}_sequential_cuda/CameraTrajectory.txt"; then
+      echo "slam $slam_mode trajectories (sequential, cuda vs reference): byte-identical"
+    else
+      echo "slam $slam_mode trajectories (sequential, cuda vs reference): DIFFER"
+    fi
   done
-  if cmp "$out/slam_sequential_reference/CameraTrajectory.txt" "$out/slam_sequential_cuda/CameraTrajectory.txt"; then
-    echo "slam trajectories (sequential, cuda vs reference): byte-identical"
-  else
-    echo "slam trajectories (sequential, cuda vs reference): DIFFER"
-  fi
 fi
 if wants bench; then
   timeout ${BENCH_SECONDS:-90} .device/run orbgpu_bench --benchmark_filter="${BENCH_FILTER:-.}" --benchmark_min_time=0.1 --benchmark_out="$out/bench.json" --benchmark_out_format=json \
