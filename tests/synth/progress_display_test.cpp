@@ -66,6 +66,40 @@ TEST(ProgressDisplay, TerminalModeRedrawsOneLineAndEndsIt) {
       << line;
 }
 
+// An unknown total (orbgpu-agree on a video): no bar on a terminal; in a log the first update
+// at once, then at most one line per log interval (10 s here, so no more within this test).
+TEST(ProgressDisplay, UnknownTotalDrawsNoBarAndLogsTheFirstUpdate) {
+  for (const ProgressDisplay::Mode mode : {ProgressDisplay::Mode::log, ProgressDisplay::Mode::terminal}) {
+    const std::unique_ptr<std::FILE, FileCloser> file(std::tmpfile());
+    ASSERT_TRUE(file);
+    {
+      ProgressDisplay display(mode, {0.0, 10}, file.get());
+      for (std::size_t done = 1; done <= 5; ++done)
+        display.update(done, std::nullopt, [&](ProgressDisplay::Mode, double) { return std::to_string(done) + " frames"; });
+    }
+    std::rewind(file.get());
+    std::string text;
+    for (int c = std::fgetc(file.get()); c != EOF; c = std::fgetc(file.get())) text += static_cast<char>(c);
+    EXPECT_EQ(text.find("] "), std::string::npos) << text;  // no "[###...] " bar
+    if (mode == ProgressDisplay::Mode::log) {
+      EXPECT_EQ(text, "1 frames\n");
+    } else {
+      EXPECT_EQ(count(text, "\r"), 5u) << text;
+      EXPECT_NE(text.find("\r5 frames"), std::string::npos) << text;
+    }
+  }
+}
+
+TEST(ProgressDisplay, KnownTotalOfZeroWritesNothing) {
+  const std::unique_ptr<std::FILE, FileCloser> file(std::tmpfile());
+  ASSERT_TRUE(file);
+  {
+    ProgressDisplay display(ProgressDisplay::Mode::log, {}, file.get());
+    display.update(0, std::size_t{0}, [](ProgressDisplay::Mode, double) { return std::string("x"); });
+  }
+  EXPECT_EQ(std::ftell(file.get()), 0L);
+}
+
 TEST(ProgressDisplay, OffWritesNothing) {
   EXPECT_EQ(output_of(ProgressDisplay::Mode::off), "");
   EXPECT_EQ(ProgressDisplay::mode_for_stderr(false), ProgressDisplay::Mode::off);

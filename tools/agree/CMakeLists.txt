@@ -19,7 +19,6 @@ add_executable(orbgpu-agree
   open_frame_source.cpp
   overlay_figure.cpp
   percent_text.cpp
-  progress_bar.cpp
   stereo_setup.cpp
   stereo_text.cpp
   summary_table.cpp)

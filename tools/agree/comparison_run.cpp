@@ -1,9 +1,14 @@
 #include "comparison_run.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <optional>
 #include <utility>
 
-#include "progress_bar.hpp"
+#include "common/progress_display.hpp"
+#include "percent_text.hpp"
 
 namespace orbgpu::agree {
 namespace {
@@ -20,6 +25,18 @@ void compare_pair_matches(StereoComparison& stereo, const InputFrame& frame, con
     return;
   }
   stereo.totals.add(name, compare_stereo_matches(*ref.matches, *cand.matches, max_mismatches));
+}
+
+// "3/10 frames (3/5 pairs), exact 100.000%": counted in images, as the summary counts them.
+std::string progress_text(std::size_t steps_done, std::optional<std::size_t> total, std::size_t images_per_step,
+                          double exact_rate) {
+  const std::size_t shown = total ? std::min(steps_done, *total) : steps_done;
+  std::string text = std::to_string(shown * images_per_step);
+  if (total) text += "/" + std::to_string(*total * images_per_step);
+  text += " frames";
+  if (images_per_step == 2)
+    text += " (" + std::to_string(shown) + (total ? "/" + std::to_string(*total) : std::string()) + " pairs)";
+  return text + ", exact " + percent_text(exact_rate);
 }
 
 }  // namespace
@@ -50,9 +67,12 @@ ComparisonRun run_comparison(FrameSource& source, FeatureSide& reference, Featur
   if (stereo.calibration)
     run.stereo = StereoComparison{*stereo.calibration, stereo.calibration_source,
                                   StereoAgreementTotals(options.max_mismatches)};
-  ProgressBar progress(!options.quiet, source.frame_count(), options.camera == CameraChoice::Both ? 2 : 1);
+  using tools::ProgressDisplay;
+  ProgressDisplay progress(ProgressDisplay::mode_for_stderr(!options.quiet), {});
+  const std::optional<std::size_t> total_steps = source.frame_count();
+  const std::size_t images_per_step = options.camera == CameraChoice::Both ? 2 : 1;
   const auto warn = [&](const std::string& message) {
-    if (!options.quiet) progress.print_line("orbgpu-agree: warning: " + message);
+    if (!options.quiet) std::cerr << progress.interrupt() << "orbgpu-agree: warning: " << message << '\n';
   };
   CompareOptions compare_options;
   compare_options.max_mismatches = options.max_mismatches;
@@ -93,7 +113,12 @@ ComparisonRun run_comparison(FrameSource& source, FeatureSide& reference, Featur
         run.overlay = OverlayFrame{image.name, image.gray, *ref[i].features, *cand[i].features,
                                    agreement.identical_row_rate()};
     }
-    progress.update(++frames_done, run.accumulator.total().identical_row_rate());
+    ++frames_done;
+    progress.update(frames_done, total_steps, [&](ProgressDisplay::Mode mode, double) {
+      const std::string text =
+          progress_text(frames_done, total_steps, images_per_step, run.accumulator.total().identical_row_rate());
+      return mode == ProgressDisplay::Mode::log ? "orbgpu-agree: " + text : text;
+    });
   }
   progress.finish();
   return run;

@@ -1,13 +1,15 @@
 #pragma once
-// Progress of a long run (orbgpu-synth, orbgpu-slam). On a terminal: one line "[bar] text"
-// redrawn in place, at most every `redraw_interval_s` (the last update always). Otherwise (a
-// log file, a pipe, CI): a plain line at every tenth of the work, at least every
-// `log_interval_s` and at the end, so logs are not silent until the run finishes. Only what is
-// printed depends on time, never what the run computes.
+// Progress of a long run (orbgpu-synth, orbgpu-slam, orbgpu-agree). On a terminal: one line
+// "[bar] text" redrawn in place, at most every `redraw_interval_s` (the last update always).
+// Otherwise (a log file, a pipe, CI): a plain line at every tenth of the work, at least every
+// `log_interval_s` and at the end, so logs are not silent until the run finishes. Where the
+// total is unknown (a video), no bar and no tenths: the first update and then one at least every
+// `log_interval_s`. Only what is printed depends on time, never what the run computes.
 #include <chrono>
 #include <cstddef>
 #include <cstdio>
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace orbgpu::tools {
@@ -31,7 +33,8 @@ class ProgressDisplay {
   ProgressDisplay& operator=(const ProgressDisplay&) = delete;
   ~ProgressDisplay();
 
-  void update(std::size_t done, std::size_t total, const Text& text);
+  /// `total` nullopt: unknown; a known total of 0 prints nothing.
+  void update(std::size_t done, std::optional<std::size_t> total, const Text& text);
   /// What to print before another message: a newline when the bar is drawn (it is then redrawn
   /// on the next update), else nothing.
   const char* interrupt();
@@ -47,6 +50,7 @@ class ProgressDisplay {
   Clock::time_point last_line_ = start_;
   std::size_t last_tenth_ = 0;
   bool drawn_ = false;
+  bool logged_ = false;
 };
 
 }  // namespace orbgpu::tools
