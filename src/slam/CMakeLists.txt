@@ -44,6 +44,6 @@ add_library(orbgpu_slam STATIC
   triangulation.cpp)
 add_library(orbgpu::slam ALIAS orbgpu_slam)
 target_include_directories(orbgpu_slam PUBLIC ${ORBGPU_SOURCE_DIR}/include)
-target_link_libraries(orbgpu_slam PUBLIC orbgpu orbgpu_io orbgpu_place Eigen3::Eigen PRIVATE Ceres::ceres opencv_calib3d Threads::Threads)
+target_link_libraries(orbgpu_slam PUBLIC orbgpu orbgpu_io orbgpu_place orbgpu_vpr Eigen3::Eigen PRIVATE Ceres::ceres opencv_calib3d Threads::Threads)
 target_compile_features(orbgpu_slam PUBLIC cxx_std_17)
 target_compile_options(orbgpu_slam PRIVATE -Wall -Wextra)

@@ -1,6 +1,7 @@
 #include "orbgpu/slam/loop_closer.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <utility>
 
 #include "essential_graph.hpp"
@@ -20,9 +21,18 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 LoopCloser::LoopCloser(Map& map, LocalMapper& mapper, Tracker& tracker, const Relocalizer& relocalizer, bool threaded,
-                       bool inertial, LoopClosingParams params)
+                       bool inertial, LoopClosingParams params, std::unique_ptr<vpr::GlobalDescriptor> descriptor)
     : map_(map), mapper_(mapper), tracker_(tracker), relocalizer_(relocalizer), threaded_(threaded),
-      inertial_(inertial), params_(params) {
+      inertial_(inertial), params_(params), descriptor_(std::move(descriptor)) {
+  if (descriptor_) {
+    retriever_ = std::make_unique<place::GlobalRetriever>(static_cast<std::size_t>(descriptor_->dimension()),
+                                                          params_.retriever);
+    stats_.retriever.enabled = true;
+    stats_.retriever.model = descriptor_->name();
+    stats_.retriever.dimension = descriptor_->dimension();
+    stats_.retriever.exclude_recent = params_.retriever.exclude_recent;
+    stats_.retriever.top_k = params_.retriever.top_k;
+  }
   if (threaded_) thread_ = std::thread([this] { run(); });
 }
 
@@ -75,6 +85,7 @@ void LoopCloser::reset() {
   queue_.clear();
   consistency_.reset();
   any_loop_ = false;
+  if (retriever_) retriever_ = std::make_unique<place::GlobalRetriever>(retriever_->dimension(), params_.retriever);
 }
 
 LoopClosingStats LoopCloser::stats() const {
@@ -102,25 +113,90 @@ void LoopCloser::run() {
   }
 }
 
+std::vector<float> LoopCloser::describe(KeyFrame* kf) {
+  cv::Mat image;
+  {
+    std::lock_guard<std::mutex> lock(map_.mutex());
+    image = kf->place_image;
+    kf->place_image.release();
+  }
+  if (image.empty()) return {};
+  std::vector<float> descriptor = descriptor_->describe(image);
+  double norm2 = 0.0;
+  for (const float v : descriptor) norm2 += static_cast<double>(v) * v;
+  // A zero (or non-finite) network output has no direction to compare.
+  if (!std::isfinite(norm2) || std::fabs(std::sqrt(norm2) - 1.0) > 1e-3) return {};
+  return descriptor;
+}
+
+std::vector<place::KeyframeId> LoopCloser::retriever_candidates(const KeyFrame& kf, std::vector<float> descriptor,
+                                                                double descriptor_ms) {
+  std::vector<place::KeyframeId> candidates;
+  if (descriptor.empty()) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++stats_.retriever.without_descriptor;
+    return candidates;
+  }
+  const place::Retrieval r = retriever_->query_and_add(kf.id, std::move(descriptor));
+  for (const place::RetrievalMatch& m : r.survivors) {
+    KeyFrame* c = map_.all_keyframes().at(m.id).get();
+    if (!c->bad && kf.connections().count(c) == 0) candidates.push_back(m.id);
+  }
+  RetrieverQuery q;
+  q.keyframe = kf.id;
+  q.threshold = r.threshold;
+  q.best_score = r.scored > 0 ? r.best_score : 0.0;
+  q.scored = r.scored;
+  q.survivors = r.survivors;
+  q.descriptor_ms = descriptor_ms;
+  std::lock_guard<std::mutex> lock(mutex_);
+  RetrieverStats& s = stats_.retriever;
+  ++s.described;
+  s.descriptor_ms += descriptor_ms;
+  s.survivors += static_cast<int>(r.survivors.size());
+  s.candidates += static_cast<int>(candidates.size());
+  s.queries.push_back(std::move(q));
+  return candidates;
+}
+
 void LoopCloser::process(KeyFrame* kf) {
+  std::vector<float> descriptor;
+  double descriptor_ms = 0.0;
+  if (descriptor_) {  // before the map's lock: tracking and local mapping go on meanwhile
+    const auto t0 = std::chrono::steady_clock::now();
+    descriptor = describe(kf);
+    descriptor_ms = ms_since(t0);
+  }
   std::unique_lock<std::mutex> map_lock(map_.mutex());
   if (map_.map_count() != map_count_) {  // a new map: the old one's loops are gone
     map_count_ = map_.map_count();
     consistency_.reset();
     any_loop_ = false;
+    if (retriever_) retriever_ = std::make_unique<place::GlobalRetriever>(retriever_->dimension(), params_.retriever);
   }
   const place::KeyframeDatabase& database = relocalizer_.database();
   if (kf->bad || !database.contains(kf->id)) return;
+  // Every keyframe enters the retriever (and its best score the gate), also where no loop is
+  // looked for.
+  std::vector<place::KeyframeId> retrieved;
+  if (retriever_) {
+    kf->global_descriptor = descriptor;
+    retrieved = retriever_candidates(*kf, std::move(descriptor), descriptor_ms);
+  }
   if (static_cast<int>(map_.keyframe_count()) < params_.min_keyframes ||
       (any_loop_ && kf->id < last_loop_kf_ + static_cast<std::uint64_t>(params_.keyframes_between))) {
     consistency_.reset();
     return;
   }
   const detail::MapCovisibility graph(map_);
-  const double min_score = database.lowest_connected_score(kf->id, kf->bow, graph);
   std::vector<place::KeyframeId> candidates;
-  for (const place::PlaceCandidate& c : database.loop_candidates(kf->id, kf->bow, min_score, graph))
-    if (!map_.all_keyframes().at(c.id)->bad) candidates.push_back(c.id);
+  if (retriever_) {
+    candidates = std::move(retrieved);
+  } else {
+    const double min_score = database.lowest_connected_score(kf->id, kf->bow, graph);
+    for (const place::PlaceCandidate& c : database.loop_candidates(kf->id, kf->bow, min_score, graph))
+      if (!map_.all_keyframes().at(c.id)->bad) candidates.push_back(c.id);
+  }
   const std::vector<place::KeyframeId> consistent = consistency_.update(candidates, graph);
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -151,6 +227,7 @@ void LoopCloser::process(KeyFrame* kf) {
       std::lock_guard<std::mutex> lock(mutex_);
       stats_.events.push_back(event);
       stats_.accepted += event.accepted ? 1 : 0;
+      stats_.retriever.accepted += event.accepted && retriever_ ? 1 : 0;
     }
     if (event.accepted) break;
   }

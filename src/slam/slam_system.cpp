@@ -22,7 +22,7 @@ double thread_cpu_ms() {
 }
 }  // namespace
 
-SlamSystem::SlamSystem(FrameContext context, SlamConfig config)
+SlamSystem::SlamSystem(FrameContext context, SlamConfig config, std::unique_ptr<vpr::GlobalDescriptor> place_descriptor)
     : context_(std::make_shared<const FrameContext>(std::move(context))), config_(config), tracker_(map_, config),
       mapper_(map_, !config.sequential) {
   context_->camera.validate();
@@ -38,8 +38,17 @@ SlamSystem::SlamSystem(FrameContext context, SlamConfig config)
     inertial_ = std::make_unique<detail::InertialMapping>(map_, tracker_, mapper_, config_);
     mapper_.set_inertial_chain(config_.inertial_keyframe_period_s);
   }
-  if (relocalizer_ && config_.loop_closing)
-    loop_closer_ = std::make_unique<LoopCloser>(map_, mapper_, tracker_, *relocalizer_, !config_.sequential, config_.inertial);
+  if (place_descriptor && !(relocalizer_ && config_.loop_closing))
+    throw std::invalid_argument("CNN place recognition needs a vocabulary (its candidates are verified by bag of words) "
+                                "and loop closing");
+  if (config_.place_exclude_recent < 0)
+    throw std::invalid_argument("place_exclude_recent must be >= 0, not " + std::to_string(config_.place_exclude_recent));
+  if (relocalizer_ && config_.loop_closing) {
+    LoopClosingParams params;
+    params.retriever.exclude_recent = static_cast<std::size_t>(config_.place_exclude_recent);
+    loop_closer_ = std::make_unique<LoopCloser>(map_, mapper_, tracker_, *relocalizer_, !config_.sequential,
+                                                config_.inertial, params, std::move(place_descriptor));
+  }
   if (inertial_ || loop_closer_)
     mapper_.set_keyframe_hook([this](KeyFrame* kf) {
       if (inertial_) inertial_->on_keyframe(kf);
@@ -131,7 +140,10 @@ MapFileSummary SlamSystem::save_map(const std::filesystem::path& file) {
   return slam::save_map(map_, *context_, file);
 }
 
-FrameReport SlamSystem::process(std::int64_t timestamp_ns, StereoFeatures features, const ImuMeasurements& imu) {
+FrameReport SlamSystem::process(std::int64_t timestamp_ns, StereoFeatures features, const ImuMeasurements& imu,
+                                const cv::Mat& left_image) {
+  if (!left_image.empty() && left_image.type() != CV_8UC1)
+    throw std::invalid_argument("the left image must be CV_8UC1 (8-bit gray)");
   if (next_frame_id_ > 0 && timestamp_ns <= last_timestamp_ns_)
     throw std::invalid_argument("frame timestamps must increase: " + std::to_string(timestamp_ns) + " after " +
                                 std::to_string(last_timestamp_ns_));
@@ -169,6 +181,8 @@ FrameReport SlamSystem::process(std::int64_t timestamp_ns, StereoFeatures featur
     report.imu_initialized = tracker_.imu_initialized();
     report.has_nav = tracked.has_nav && report.imu_initialized;
     report.nav = tracked.nav;
+    if (result.new_keyframe && loop_closer_ && loop_closer_->uses_images())
+      result.new_keyframe->place_image = left_image.clone();  // the caller may reuse its buffer
   }
   report.tracking_ms = ms_since(t0);
   report.tracking_cpu_ms = thread_cpu_ms() - cpu0;

@@ -10,6 +10,7 @@ find_package(Ceres REQUIRED)
 
 add_executable(orbgpu_slam_tests
   test_bundle_problem.cpp
+  test_cnn_loop_closing.cpp
   test_essential_graph.cpp
   test_global_bundle_adjustment.cpp
   test_imu_preintegration.cpp
@@ -54,4 +55,5 @@ if(TARGET orbgpu-slam AND TARGET orbgpu-synth AND TARGET orbgpu-eval)
   orbgpu_slam_cli_test(relocalization_cli test_slam_relocalization_cli.cpp 300 opencv_imgcodecs)
   orbgpu_slam_cli_test(map_cli test_slam_map_cli.cpp 300 orbgpu_slam opencv_imgcodecs)
   orbgpu_slam_cli_test(loop_cli test_slam_loop_cli.cpp 900)
+  orbgpu_slam_cli_test(cnn_cli test_slam_cnn_cli.cpp 300 orbgpu_vpr)
 endif()

@@ -18,12 +18,13 @@ add_executable(orbgpu-slam
   ate_report.cpp
   feature_pipeline.cpp
   kitti_trajectory.cpp
+  place_descriptor.cpp
   run_vocabulary.cpp
   slam_options.cpp
   slam_run.cpp
   stats_json.cpp)
 target_include_directories(orbgpu-slam PRIVATE ${ORBGPU_SOURCE_DIR}/tools)
-target_link_libraries(orbgpu-slam PRIVATE orbgpu_slam orbgpu_place orbgpu_eval orbgpu_tool_common CLI11::CLI11
+target_link_libraries(orbgpu-slam PRIVATE orbgpu_slam orbgpu_place orbgpu_vpr orbgpu_eval orbgpu_tool_common CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 target_compile_options(orbgpu-slam PRIVATE -Wall -Wextra)
 set_target_properties(orbgpu-slam PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

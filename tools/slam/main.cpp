@@ -21,6 +21,13 @@ int run(int argc, char** argv) {
               s.loop_closing ? (std::to_string(s.loops.accepted) + " loop(s) accepted").c_str() : "no loop closing", fps,
               s.mean_features_ms, s.mean_tracking_ms, s.mean_tracking_cpu_ms, s.mean_local_mapping_ms,
               s.mapped_keyframes);
+  if (s.loops.retriever.enabled) {
+    const auto& r = s.loops.retriever;
+    std::printf("orbgpu-slam: CNN place recognition (%s): %d keyframes described, %.2f ms each; %d survivors of the "
+                "gate, %d passed to verification, %d loop(s) accepted\n",
+                r.model.c_str(), r.described, r.described > 0 ? r.descriptor_ms / r.described : 0.0, r.survivors,
+                r.candidates, r.accepted);
+  }
   if (s.kitti_trajectory) {
     std::printf("orbgpu-slam: KITTI poses in %s/CameraTrajectoryKITTI.txt, one line per frame (%zu without a pose "
                 "repeat the pose before them)\n",

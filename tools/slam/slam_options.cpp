@@ -53,6 +53,20 @@ bool parse_slam_options(int argc, char** argv, SlamOptions& options) {
   bool no_loop_closing = false;
   app.add_flag("--no-loop-closing", no_loop_closing,
                "No loop closing (it runs where the vocabulary is loaded: detection, verification, correction)");
+  app.add_option("--place-recognition", options.place_recognition,
+                 "Loop candidates by bag of words (bow) or by a CNN global descriptor with the adaptive gate (cnn, "
+                 "needs --vpr-model; its candidates are verified as BoW's; docs/vpr.md)")
+      ->check(CLI::IsMember({"bow", "cnn"}))
+      ->capture_default_str();
+  app.add_option("--vpr-model", options.vpr_model,
+                 "With --place-recognition cnn: the .orbnet model (orbgpu-vpr-convert) computing each keyframe's "
+                 "descriptor, on the GPU with --backend cuda where one exists, else on the CPU");
+  CLI::Option* exclude_recent =
+      app.add_option("--vpr-exclude-recent", options.slam.place_exclude_recent,
+                     "With --place-recognition cnn: the last N keyframes are never loop candidates (the gate's delta; "
+                     "fewer for sequences with few keyframes per revisit)")
+          ->check(CLI::NonNegativeNumber)
+          ->capture_default_str();
   app.add_option("--relocalization-timeout", options.slam.relocalization_timeout_s,
                  "Seconds of failed relocalization after which a new map is started")
       ->check(CLI::NonNegativeNumber)
@@ -65,6 +79,14 @@ bool parse_slam_options(int argc, char** argv, SlamOptions& options) {
                "ORB-SLAM3 settings YAML: ORBextractor.*, Stereo.ThDepth, Camera.fps");
   if (!parse_command_line(app, argc, argv)) return false;
   options.slam.loop_closing = !no_loop_closing;
+  if (options.place_recognition == "cnn" && options.vpr_model.empty())
+    usage_error("--place-recognition cnn needs --vpr-model FILE (an .orbnet model, docs/vpr.md)");
+  if (options.place_recognition != "cnn" && !options.vpr_model.empty())
+    usage_error("--vpr-model is used only with --place-recognition cnn");
+  if (options.place_recognition != "cnn" && exclude_recent->count() > 0)
+    usage_error("--vpr-exclude-recent is used only with --place-recognition cnn");
+  if (options.place_recognition == "cnn" && no_loop_closing)
+    usage_error("--place-recognition cnn finds loop candidates: it cannot go with --no-loop-closing");
   try {
     options.backend = parse_backend(backend);
   } catch (const std::exception& e) {

@@ -24,6 +24,8 @@ struct SlamOptions {
   std::string save_map;    // --save-map: write the map here at the end
   std::string load_map;    // --load-map: start from this map (stereo)
   bool localize = false;   // --localize: track in the loaded map only
+  std::string place_recognition = "bow";  // --place-recognition: bow or cnn
+  std::string vpr_model;                  // --vpr-model: the .orbnet model of cnn
 };
 
 // Returns false when --help was printed; throws ToolError (usage) for bad options.

@@ -13,6 +13,7 @@
 #include "orbgpu/io/stereo_sequence.hpp"
 #include "orbgpu/slam/frame_context.hpp"
 #include "orbgpu/slam/trajectory_io.hpp"
+#include "place_descriptor.hpp"
 #include "run_vocabulary.hpp"
 #include "stats_json.hpp"
 
@@ -30,6 +31,7 @@ std::string frame_progress_text(ProgressDisplay::Mode mode, std::size_t done, st
 }  // namespace
 
 RunSummary run_slam(const SlamOptions& options) {
+  std::unique_ptr<vpr::GlobalDescriptor> place_descriptor = load_place_descriptor(options);
   std::unique_ptr<io::StereoSequence> sequence;
   try {
     sequence = io::StereoSequence::open(options.sequence);
@@ -86,7 +88,10 @@ RunSummary run_slam(const SlamOptions& options) {
     std::cerr << "orbgpu-slam: warning: relocalization is off (" << vocabulary.file << "): a loss starts a new map\n";
   context.scales = features->scales();
   context.th_depth = config.th_depth_baselines * context.camera.baseline();
-  slam::SlamSystem system(context, config);
+  if (place_descriptor && !context.vocabulary)
+    usage_error("--place-recognition cnn verifies its candidates by bag of words and needs a vocabulary (" +
+                vocabulary.file + ")");
+  slam::SlamSystem system(context, config, std::move(place_descriptor));
   std::optional<RunSummary::MapFile> loaded_map;
   if (!options.load_map.empty()) {
     if (!context.vocabulary) usage_error("--load-map needs a vocabulary to relocalize in the map (" + vocabulary.file + ")");
@@ -136,6 +141,7 @@ RunSummary run_slam(const SlamOptions& options) {
   // Loads and submits the next readable frame from paired[j] on; unreadable ones are skipped.
   std::size_t next = 0;
   std::int64_t next_timestamp = 0;
+  cv::Mat next_left;  // kept for the keyframes' CNN descriptors
   slam::ImuMeasurements next_imu;  // since the last frame given to the system
   std::int64_t imu_until = INT64_MIN;
   const auto submit_from = [&](std::size_t j) {
@@ -145,6 +151,7 @@ RunSummary run_slam(const SlamOptions& options) {
       try {
         const cv::Mat left = sequence->load_left(pair), right = sequence->load_right(pair);
         features->submit(left, right);
+        next_left = left;
         next_timestamp = sequence->timestamp_ns(pair);
         next_imu = slam::to_measurements(sequence->imu_between(imu_until, next_timestamp));
         imu_until = next_timestamp;
@@ -167,11 +174,12 @@ RunSummary run_slam(const SlamOptions& options) {
     const std::size_t i = paired[next];
     const std::int64_t timestamp = next_timestamp;
     const slam::ImuMeasurements imu = std::move(next_imu);
+    const cv::Mat left = next_left;
     FrameStats& stats = summary.frames[i];
     StereoFeatures f = features->take(stats.features_ms);
     next = submit_from(next + 1);  // the GPU extracts the next frame while frame i is tracked
     ++loaded;
-    stats.report = system.process(timestamp, std::move(f), imu);
+    stats.report = system.process(timestamp, std::move(f), imu, left);
     const auto& r = stats.report;
     if (r.new_map && system.maps() > 1)
       std::cerr << progress.interrupt() << "orbgpu-slam: new map #" << system.maps() << " initialized at frame " << i

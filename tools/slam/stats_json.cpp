@@ -1,5 +1,6 @@
 #include "stats_json.hpp"
 
+#include <algorithm>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -71,6 +72,42 @@ void write_stats_json(const std::filesystem::path& file, const SlamOptions& opti
     loops.push_back({{"frame", e.frame}, {"keyframe", e.keyframe}, {"loop_keyframe", e.loop_keyframe},
                      {"bow_matches", e.bow_matches}, {"ransac_inliers", e.ransac_inliers}, {"inliers", e.inliers},
                      {"jump_m", e.jump_m}, {"implausible", e.implausible}, {"accepted", e.accepted}, {"ms", e.ms}});
+  // --place-recognition: the CNN retriever's queries and the gate's thresholds.
+  {
+    const slam::RetrieverStats& r = summary.loops.retriever;
+    auto& p = j["place_recognition"];
+    p["method"] = options.place_recognition;
+    if (r.enabled) {
+      p["model"] = r.model;
+      p["dimension"] = r.dimension;
+      p["exclude_recent"] = r.exclude_recent;
+      p["top_k"] = r.top_k;
+      p["keyframes_described"] = r.described;
+      p["keyframes_without_descriptor"] = r.without_descriptor;
+      p["descriptor_ms_per_keyframe"] = r.described > 0 ? r.descriptor_ms / r.described : 0.0;
+      double low = 0, high = 0, sum = 0;
+      std::size_t judged = 0;
+      auto& queries = p["queries"];
+      queries = nlohmann::ordered_json::array();
+      for (const slam::RetrieverQuery& q : r.queries) {
+        nlohmann::ordered_json survivors = nlohmann::ordered_json::array();
+        for (const place::RetrievalMatch& m : q.survivors) survivors.push_back({{"keyframe", m.id}, {"score", m.score}});
+        queries.push_back({{"keyframe", q.keyframe}, {"scored", q.scored}, {"threshold", q.threshold},
+                           {"best_score", q.best_score}, {"survivors", survivors}, {"descriptor_ms", q.descriptor_ms}});
+        if (q.scored == 0) continue;
+        low = judged == 0 ? q.threshold : std::min(low, q.threshold);
+        high = judged == 0 ? q.threshold : std::max(high, q.threshold);
+        sum += q.threshold;
+        ++judged;
+      }
+      p["threshold"] = {{"queries", judged}, {"min", low}, {"max", high},
+                        {"mean", judged > 0 ? sum / static_cast<double>(judged) : 0.0},
+                        {"last", r.queries.empty() ? 0.0 : r.queries.back().threshold}};
+      p["survivors"] = r.survivors;
+      p["candidates"] = r.candidates;
+      p["loops_accepted"] = r.accepted;
+    }
+  }
   auto& s = j["summary"];
   s["mode"] = summary.mode;
   s["frames"] = summary.frames.size();

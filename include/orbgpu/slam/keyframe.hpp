@@ -6,6 +6,8 @@
 #include <set>
 #include <vector>
 
+#include <opencv2/core/mat.hpp>
+
 #include "orbgpu/place/bow_vector.hpp"
 #include "orbgpu/slam/frame.hpp"
 #include "orbgpu/slam/ordering.hpp"
@@ -31,6 +33,11 @@ class KeyFrame {
   // search_by_bow.
   place::BowVector bow;
   place::FeatureVector feature_vector;
+  // --place-recognition cnn: the left image, held only until the loop closer has computed the
+  // CNN global descriptor from it (then released), and that descriptor (unit length; empty
+  // without one).
+  cv::Mat place_image;
+  std::vector<float> global_descriptor;
 
   // Stereo-inertial: the navigation state, the inertial chain (the previous and next keyframe in
   // time, culled ones skipped) and the IMU preintegrated from the previous keyframe.

@@ -7,6 +7,13 @@
 // current group moved onto the loop and its duplicates fused, the loop edge added, the essential
 // graph optimized, then a global bundle adjustment (aborted and restarted by a newer loop).
 //
+// With a CNN global descriptor (--place-recognition cnn, docs/vpr.md) the candidate step is the
+// retriever with the adaptive gate instead of the keyframe database: the descriptor of each
+// keyframe's left image is computed in the closer's thread (not under the map's lock), scored
+// against the past keyframes but the last 20, and the top 5 survivors above the gate's threshold
+// (neither culled nor covisible with the keyframe) go through the same consistency check and
+// verification as BoW candidates.
+//
 // Threaded, the closer takes keyframes from its own queue in its own thread and the global BA
 // runs in another; sequential, run_queued() does all of it in the caller's thread, so the result
 // depends only on the input.
@@ -16,13 +23,16 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
+#include "orbgpu/place/global_retriever.hpp"
 #include "orbgpu/place/loop_consistency.hpp"
 #include "orbgpu/slam/local_mapper.hpp"
 #include "orbgpu/slam/map.hpp"
 #include "orbgpu/slam/relocalizer.hpp"
+#include "orbgpu/vpr/global_descriptor.hpp"
 
 namespace orbgpu::slam {
 
@@ -44,6 +54,31 @@ struct LoopEvent {
   double ms = 0;                    // wall clock of the verification (and correction when accepted)
 };
 
+// One keyframe's query of the CNN retriever.
+struct RetrieverQuery {
+  std::uint64_t keyframe = 0;
+  double threshold = 0;    // the gate's threshold the query was judged by
+  double best_score = 0;   // the best cosine over the scored keyframes (0 when none was scored)
+  std::size_t scored = 0;  // past keyframes scored: all but the last 20 added
+  std::vector<place::RetrievalMatch> survivors;  // at or above the threshold, best first, at most 5
+  double descriptor_ms = 0;  // wall clock of the keyframe's descriptor
+};
+
+// What the CNN retriever did (enabled only with a global descriptor).
+struct RetrieverStats {
+  bool enabled = false;
+  std::string model;        // the descriptor's name, with its backend
+  int dimension = 0;
+  std::size_t exclude_recent = 0, top_k = 0;  // delta and K
+  int described = 0;        // keyframes whose descriptor was computed
+  double descriptor_ms = 0; // their total wall clock
+  int without_descriptor = 0;  // keyframes without an image (from a map file) or with a zero descriptor
+  int survivors = 0;        // summed over the queries
+  int candidates = 0;       // survivors passed on (neither culled nor covisible), summed
+  int accepted = 0;         // loops accepted at a retriever candidate
+  std::vector<RetrieverQuery> queries;  // in keyframe order
+};
+
 struct LoopClosingStats {
   int queries = 0;     // keyframes queried
   int candidates = 0;  // candidates the database returned, summed over the queries
@@ -51,20 +86,23 @@ struct LoopClosingStats {
   int accepted = 0;    // loops closed
   int global_ba_runs = 0, global_ba_aborted = 0, global_ba_applied = 0;
   std::vector<LoopEvent> events;
+  RetrieverStats retriever;
 };
 
 struct LoopClosingParams {
   int min_keyframes = 10;        // ORB-SLAM: no loop detection in a map with fewer keyframes,
   int keyframes_between = 10;    // nor within this many keyframes of the last closed loop
   int global_ba_iterations = 10;
+  place::RetrieverParams retriever;  // with a CNN global descriptor: delta, K and the gate
 };
 
 class LoopCloser {
  public:
   // `relocalizer` holds the keyframe database (its keyframes added by tracking) and the
   // vocabulary; `inertial`: stereo-inertial run (the correction is 4-DoF once the IMU is initialized).
+  // `descriptor`: the CNN global descriptor for the retriever's candidate step (null: BoW).
   LoopCloser(Map& map, LocalMapper& mapper, Tracker& tracker, const Relocalizer& relocalizer, bool threaded,
-             bool inertial, LoopClosingParams params = {});
+             bool inertial, LoopClosingParams params = {}, std::unique_ptr<vpr::GlobalDescriptor> descriptor = nullptr);
   ~LoopCloser();
   LoopCloser(const LoopCloser&) = delete;
   LoopCloser& operator=(const LoopCloser&) = delete;
@@ -78,10 +116,18 @@ class LoopCloser {
   // Forgets the queue and the consistency state (the map was reset; after flush()).
   void reset();
   LoopClosingStats stats() const;
+  // Whether keyframes need KeyFrame::place_image (a global descriptor is in use).
+  bool uses_images() const { return descriptor_ != nullptr; }
 
  private:
   void run();
   void process(KeyFrame* kf);
+  // The keyframe's descriptor from its place_image (released), computed without the map's lock;
+  // empty when it has no image or the network gave a zero vector.
+  std::vector<float> describe(KeyFrame* kf);
+  // The retriever's candidates for `kf` (under the map's lock); records the query.
+  std::vector<place::KeyframeId> retriever_candidates(const KeyFrame& kf, std::vector<float> descriptor,
+                                                      double descriptor_ms);
   void close(KeyFrame* kf, KeyFrame* loop, std::vector<MapPoint*> matches, const Rigid3& T_cw, LoopEvent& event);
   void start_global_ba(std::uint64_t loop_kf_id);
   void global_ba(std::uint64_t loop_kf_id);
@@ -97,6 +143,8 @@ class LoopCloser {
   std::uint64_t last_loop_kf_ = 0;
   bool any_loop_ = false;
   int map_count_ = 1;
+  std::unique_ptr<vpr::GlobalDescriptor> descriptor_;
+  std::unique_ptr<place::GlobalRetriever> retriever_;  // with descriptor_; emptied for a new map
 
   mutable std::mutex mutex_;  // queue, stats, busy_
   std::condition_variable cv_;

@@ -15,6 +15,8 @@ struct SlamConfig {
   double relocalization_timeout_s = 5.0;
   // With a vocabulary: loop closing (LoopCloser) after local mapping.
   bool loop_closing = true;
+  // With a CNN place descriptor: the retriever never scores the last this many keyframes (delta).
+  int place_exclude_recent = 20;
 
   // Stereo-inertial (ORB-SLAM3's IMU_STEREO): needs the IMU in FrameContext.
   bool inertial = false;

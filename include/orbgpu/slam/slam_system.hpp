@@ -53,7 +53,10 @@ class InertialMapping;
 
 class SlamSystem {
  public:
-  SlamSystem(FrameContext context, SlamConfig config);
+  // `place_descriptor` (--place-recognition cnn): loop candidates come from the CNN retriever
+  // (LoopCloser) instead of the keyframe database; needs a vocabulary and loop closing, else
+  // std::invalid_argument. Null: bag of words.
+  SlamSystem(FrameContext context, SlamConfig config, std::unique_ptr<vpr::GlobalDescriptor> place_descriptor = nullptr);
   ~SlamSystem();
   SlamSystem(const SlamSystem&) = delete;
   SlamSystem& operator=(const SlamSystem&) = delete;
@@ -64,8 +67,12 @@ class SlamSystem {
   // until then are TrackingState::Relocalizing, without a pose); without one, or when that takes
   // longer than SlamConfig::relocalization_timeout_s, the map is reset and the next frame starts a
   // new one (FrameReport::new_map).
-  // Throws std::invalid_argument for timestamps that do not increase.
-  FrameReport process(std::int64_t timestamp_ns, StereoFeatures features, const ImuMeasurements& imu = {});
+  // `left_image`: the frame's left image (CV_8UC1), needed with a place descriptor (a keyframe
+  // without one gets no global descriptor) and not kept otherwise.
+  // Throws std::invalid_argument for timestamps that do not increase or a left image that is
+  // not CV_8UC1.
+  FrameReport process(std::int64_t timestamp_ns, StereoFeatures features, const ImuMeasurements& imu = {},
+                      const cv::Mat& left_image = cv::Mat());
   // Waits until local mapping has processed every keyframe.
   void flush();
   // Map reuse, before the first frame: loads a map file (map_file.hpp) and relocalizes the first

@@ -1,0 +1,248 @@
+// The loop closer with a CNN global descriptor (--place-recognition cnn) on a synthetic loop:
+// an old group of keyframes at place A, then keyframes elsewhere (the last few of them look
+// like A but share no geometry with it: aliasing within the last delta keyframes), then a
+// current group back at A in a drifted world. The tiny model of tiny_vpr_model.hpp describes the
+// keyframes' images; the retriever with the adaptive gate finds the old group and the BoW
+// verification chain accepts the loop.
+#include <memory>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "orbgpu/place/adaptive_gate.hpp"
+#include "orbgpu/place/vocabulary.hpp"
+#include "orbgpu/slam/local_mapper.hpp"
+#include "orbgpu/slam/loop_closer.hpp"
+#include "orbgpu/slam/map.hpp"
+#include "orbgpu/slam/map_point.hpp"
+#include "orbgpu/slam/relocalizer.hpp"
+#include "orbgpu/slam/tracker.hpp"
+#include "orbgpu/vpr/network.hpp"
+#include "slam_test_support.hpp"
+#include "tiny_vpr_model.hpp"
+
+namespace orbgpu::slam {
+namespace {
+
+constexpr int kOld = 3, kElsewhere = 30, kLookAlikes = 4, kCurrent = 4;
+constexpr std::size_t kDelta = 20;
+const Rigid3 kDrift{so3_exp({0.02, 0.06, -0.03}), {0.5, -0.15, 0.25}};
+
+// A 96 x 144 image of random 8 x 8 blocks, plus per-pixel noise.
+cv::Mat blocks_image(std::uint32_t seed, std::mt19937& noise_rng) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> level(20, 235);
+  std::normal_distribution<double> noise(0.0, 2.0);
+  cv::Mat image(96, 144, CV_8UC1);
+  std::vector<int> cells(12 * 18);
+  for (int& c : cells) c = level(rng);
+  for (int y = 0; y < image.rows; ++y)
+    for (int x = 0; x < image.cols; ++x)
+      image.at<unsigned char>(y, x) =
+          cv::saturate_cast<unsigned char>(cells[static_cast<std::size_t>((y / 8) * 18 + x / 8)] + noise(noise_rng));
+  return image;
+}
+
+struct CnnLoopScene {
+  std::shared_ptr<const FrameContext> ctx = testing::make_context();
+  Map map;
+  std::vector<KeyFrame*> keyframes;  // in id order
+  std::vector<Rigid3> current_true;
+  std::shared_ptr<const place::Vocabulary> vocabulary;
+};
+
+bool is_current(std::uint64_t id) { return id >= kOld + kElsewhere; }
+bool is_old(std::uint64_t id) { return id < kOld; }
+
+void build(CnnLoopScene& s, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> octave(0, 2);
+  std::vector<testing::ObservedPoint> place_a;
+  for (const auto& x : testing::random_scene(500, rng, s.ctx->camera))
+    place_a.push_back({x, testing::random_descriptor(rng), octave(rng), 0});
+  std::vector<testing::ObservedPoint> seen_again = place_a;
+  for (auto& o : seen_again) o.descriptor = testing::flip_bits(o.descriptor, 4, rng);
+  constexpr std::uint32_t kPlaceA = 1000;
+
+  std::vector<MapPoint*> current_points;
+  const auto add_keyframe = [&](const Rigid3& T_true, const Rigid3& T_estimate, const std::vector<testing::ObservedPoint>& pts,
+                                std::vector<MapPoint*>& map_points, const Rigid3& world_of_points, std::uint32_t image) {
+    std::vector<int> index_of;
+    const auto id = static_cast<std::int64_t>(s.map.all_keyframes().size());
+    Frame f(static_cast<std::uint64_t>(id), id, s.ctx, testing::observe(pts, T_true, *s.ctx, 0.3, rng, index_of, 6.0));
+    f.T_cw = T_estimate;
+    KeyFrame* kf = s.map.create_keyframe(f);
+    kf->is_root = kf->id == 0;
+    if (kf->id > 0) kf->parent = s.map.all_keyframes().front().get();
+    if (map_points.empty())
+      for (const auto& o : pts) map_points.push_back(s.map.create_point(world_of_points * o.position, kf, o.descriptor));
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      if (index_of[i] < 0) continue;
+      map_points[i]->add_observation(kf, index_of[i]);
+      kf->add_point(map_points[i], index_of[i]);
+    }
+    kf->place_image = blocks_image(image, rng);
+    s.keyframes.push_back(kf);
+  };
+  std::vector<MapPoint*> old_points;
+  for (int k = 0; k < kOld; ++k) {
+    const Rigid3 T{so3_exp({0, 0.02 * k, 0}), {-0.2 * k, 0, 0}};
+    add_keyframe(T, T, place_a, old_points, Rigid3{}, kPlaceA);
+  }
+  // Elsewhere: 0.4 m apart out along x and back, each keyframe seeing points of its own; the last
+  // ones with A's appearance.
+  for (int k = 0; k < kElsewhere; ++k) {
+    const double x = 0.4 * (k < kElsewhere / 2 ? k + 1 : kElsewhere - k);
+    const Rigid3 T_wc{so3_exp({0, 0.3, 0}), {x, 0, -1.0}};
+    const Rigid3 T_cw = T_wc.inverse();
+    std::vector<testing::ObservedPoint> own;
+    for (const auto& p : testing::random_scene(200, rng, s.ctx->camera))
+      own.push_back({T_wc * p, testing::random_descriptor(rng), octave(rng), 0});
+    std::vector<MapPoint*> own_points;
+    const bool look_alike = k >= kElsewhere - kLookAlikes;
+    add_keyframe(T_cw, T_cw, own, own_points, Rigid3{}, look_alike ? kPlaceA : static_cast<std::uint32_t>(k + 1));
+  }
+  for (int k = 0; k < kCurrent; ++k) {
+    const Rigid3 T{so3_exp({0.01, 0.05 + 0.01 * k, -0.02}), {-0.3 - 0.05 * k, 0.05, 0.1}};
+    s.current_true.push_back(T);
+    add_keyframe(T, T * kDrift.inverse(), seen_again, current_points, kDrift, kPlaceA);
+  }
+  for (const auto& kf : s.map.all_keyframes())
+    for (MapPoint* p : kf->valid_points()) {
+      p->update_normal_and_depth(s.ctx->scales);
+      s.map.add(p);
+    }
+  for (const auto& kf : s.map.all_keyframes()) {
+    kf->update_connections();
+    s.map.add(kf.get());
+  }
+  std::vector<cv::Mat> descriptors;
+  for (const auto& o : place_a) descriptors.push_back(o.descriptor);
+  place::TrainingParams params;
+  params.branching = 10;
+  params.depth = 3;
+  s.vocabulary = std::make_shared<const place::Vocabulary>(place::Vocabulary::train(descriptors, params));
+}
+
+std::unique_ptr<vpr::GlobalDescriptor> tiny_descriptor() {
+  // Through the file format, which computes the layers' shapes.
+  return vpr::make_global_descriptor(vpr::parse_network(vpr::encode_network(testing::tiny_vpr_network()), "tiny"),
+                                     vpr::DescriptorBackend::Cpu);
+}
+
+struct Outcome {
+  LoopClosingStats stats;
+  std::vector<Rigid3> poses;
+};
+
+// Feeds every keyframe to a sequential loop closer, in id order.
+Outcome close_loops(CnnLoopScene& s) {
+  SlamConfig config;
+  config.sequential = true;
+  LocalMapper mapper(s.map, false);
+  Tracker tracker(s.map, config);
+  Relocalizer relocalizer(s.map, s.vocabulary);
+  for (KeyFrame* kf : s.keyframes) relocalizer.add(*kf);
+  Outcome out;
+  {
+    LoopCloser closer(s.map, mapper, tracker, relocalizer, false, false, LoopClosingParams{}, tiny_descriptor());
+    EXPECT_TRUE(closer.uses_images());
+    for (KeyFrame* kf : s.keyframes) {
+      closer.insert(kf);
+      closer.run_queued();
+    }
+    closer.flush();
+    out.stats = closer.stats();
+  }
+  for (const KeyFrame* kf : s.keyframes) out.poses.push_back(kf->T_cw);
+  return out;
+}
+
+TEST(CnnLoopClosing, TheRetrieverFindsTheOldGroupAndVerificationAcceptsTheLoop) {
+  CnnLoopScene s;
+  build(s, 11);
+  const Outcome o = close_loops(s);
+  const RetrieverStats& r = o.stats.retriever;
+  ASSERT_TRUE(r.enabled);
+  EXPECT_EQ(r.dimension, 12 * 18);
+  EXPECT_EQ(r.described, static_cast<int>(s.keyframes.size()));
+  EXPECT_EQ(r.without_descriptor, 0);
+  ASSERT_EQ(o.stats.accepted, 1) << o.stats.events.size() << " verified";
+  EXPECT_EQ(r.accepted, 1);
+  for (const LoopEvent& e : o.stats.events) {
+    if (!e.accepted) continue;
+    EXPECT_TRUE(is_current(e.keyframe)) << e.keyframe;
+    EXPECT_TRUE(is_old(e.loop_keyframe)) << e.loop_keyframe;
+    EXPECT_GE(e.inliers, 40);
+  }
+  // The look-alikes of A elsewhere were verified (their queries reach the old group) and rejected.
+  for (const LoopEvent& e : o.stats.events)
+    if (!is_current(e.keyframe)) EXPECT_FALSE(e.accepted) << "keyframe " << e.keyframe;
+  // The correction removed the drift of the current group.
+  for (int k = 0; k < kCurrent; ++k) {
+    const KeyFrame* kf = s.keyframes[static_cast<std::size_t>(kOld + kElsewhere + k)];
+    EXPECT_LT((kf->T_cw.centre() - s.current_true[static_cast<std::size_t>(k)].centre()).norm(), 0.05) << "keyframe " << kf->id;
+    EXPECT_FALSE(kf->global_descriptor.empty());
+    EXPECT_TRUE(kf->place_image.empty()) << "the image is released once described";
+  }
+}
+
+TEST(CnnLoopClosing, TheLastDeltaKeyframesAreNeverCandidatesAndTheGateJudgesByEarlierScores) {
+  CnnLoopScene s;
+  build(s, 12);
+  const Outcome o = close_loops(s);
+  const std::vector<RetrieverQuery>& queries = o.stats.retriever.queries;
+  ASSERT_EQ(queries.size(), s.keyframes.size());
+  place::AdaptiveGate gate;
+  bool adaptive_seen = false;
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    const RetrieverQuery& q = queries[i];
+    EXPECT_EQ(q.keyframe, i);  // every keyframe queried, in order
+    EXPECT_EQ(q.scored, i > kDelta ? i - kDelta : 0);
+    EXPECT_EQ(q.threshold, gate.threshold()) << "query " << i;
+    adaptive_seen = adaptive_seen || gate.count() >= 10;
+    EXPECT_LE(q.survivors.size(), 5u);
+    for (std::size_t k = 0; k < q.survivors.size(); ++k) {
+      EXPECT_LT(q.survivors[k].id + kDelta, q.keyframe) << "a keyframe of the last " << kDelta << " is a candidate";
+      EXPECT_GE(q.survivors[k].score, q.threshold);
+      if (k > 0) EXPECT_GE(q.survivors[k - 1].score, q.survivors[k].score);
+    }
+    if (is_current(q.keyframe)) {
+      // The look-alikes just before the current group look like A as much as the old group does,
+      // but they are among the last delta: the survivors are the old group alone.
+      for (const place::RetrievalMatch& m : q.survivors) EXPECT_TRUE(is_old(m.id)) << "survivor " << m.id;
+      EXPECT_FALSE(q.survivors.empty()) << "keyframe " << q.keyframe;
+    }
+    if (q.scored > 0) gate.record(q.best_score);
+  }
+  EXPECT_TRUE(adaptive_seen) << "the scene must reach the gate's 10 scores";
+}
+
+TEST(CnnLoopClosing, IsDeterministic) {
+  CnnLoopScene a, b;
+  build(a, 13);
+  build(b, 13);
+  const Outcome oa = close_loops(a), ob = close_loops(b);
+  ASSERT_EQ(oa.stats.retriever.queries.size(), ob.stats.retriever.queries.size());
+  for (std::size_t i = 0; i < oa.stats.retriever.queries.size(); ++i) {
+    const RetrieverQuery& qa = oa.stats.retriever.queries[i];
+    const RetrieverQuery& qb = ob.stats.retriever.queries[i];
+    EXPECT_EQ(qa.threshold, qb.threshold);
+    EXPECT_EQ(qa.best_score, qb.best_score);
+    ASSERT_EQ(qa.survivors.size(), qb.survivors.size());
+    for (std::size_t k = 0; k < qa.survivors.size(); ++k) {
+      EXPECT_EQ(qa.survivors[k].id, qb.survivors[k].id);
+      EXPECT_EQ(qa.survivors[k].score, qb.survivors[k].score);
+    }
+  }
+  EXPECT_EQ(oa.stats.accepted, ob.stats.accepted);
+  ASSERT_EQ(oa.poses.size(), ob.poses.size());
+  for (std::size_t i = 0; i < oa.poses.size(); ++i) {
+    EXPECT_EQ(oa.poses[i].t, ob.poses[i].t) << "keyframe " << i;
+    EXPECT_EQ(oa.poses[i].R, ob.poses[i].R) << "keyframe " << i;
+  }
+}
+
+}  // namespace
+}  // namespace orbgpu::slam
