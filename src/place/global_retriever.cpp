@@ -27,6 +27,32 @@ void GlobalRetriever::check(const std::vector<float>& descriptor, const char* wh
                                 std::to_string(std::sqrt(norm2)) + ")");
 }
 
+double GlobalRetriever::score(std::size_t k, const std::vector<float>& descriptor) const {
+  const float* stored = descriptors_.data() + k * dimension_;
+  double dot = 0.0;
+  for (std::size_t i = 0; i < dimension_; ++i) dot += static_cast<double>(stored[i]) * descriptor[i];
+  return dot;
+}
+
+void GlobalRetriever::keep_best(std::vector<RetrievalMatch>& passing) const {
+  std::sort(passing.begin(), passing.end(), [](const RetrievalMatch& a, const RetrievalMatch& b) {
+    return a.score != b.score ? a.score > b.score : a.id < b.id;
+  });
+  if (passing.size() > params_.top_k) passing.resize(params_.top_k);
+}
+
+std::vector<RetrievalMatch> GlobalRetriever::rank_all(const std::vector<float>& descriptor) const {
+  check(descriptor, "GlobalRetriever::rank_all");
+  const double threshold = gate_.threshold();
+  std::vector<RetrievalMatch> passing;
+  for (std::size_t k = 0; k < ids_.size(); ++k) {
+    const double dot = score(k, descriptor);
+    if (dot >= threshold) passing.push_back(RetrievalMatch{ids_[k], dot});
+  }
+  keep_best(passing);
+  return passing;
+}
+
 Retrieval GlobalRetriever::query(const std::vector<float>& descriptor) const {
   check(descriptor, "GlobalRetriever::query");
   Retrieval out;
@@ -35,16 +61,11 @@ Retrieval GlobalRetriever::query(const std::vector<float>& descriptor) const {
   out.scored = eligible;
   std::vector<RetrievalMatch> passing;
   for (std::size_t k = 0; k < eligible; ++k) {
-    const float* stored = descriptors_.data() + k * dimension_;
-    double dot = 0.0;
-    for (std::size_t i = 0; i < dimension_; ++i) dot += static_cast<double>(stored[i]) * descriptor[i];
+    const double dot = score(k, descriptor);
     if (k == 0 || dot > out.best_score) out.best_score = dot;
     if (dot >= out.threshold) passing.push_back(RetrievalMatch{ids_[k], dot});
   }
-  std::sort(passing.begin(), passing.end(), [](const RetrievalMatch& a, const RetrievalMatch& b) {
-    return a.score != b.score ? a.score > b.score : a.id < b.id;
-  });
-  if (passing.size() > params_.top_k) passing.resize(params_.top_k);
+  keep_best(passing);
   out.survivors = std::move(passing);
   return out;
 }

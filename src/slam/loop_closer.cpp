@@ -21,9 +21,11 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 LoopCloser::LoopCloser(Map& map, LocalMapper& mapper, Tracker& tracker, const Relocalizer& relocalizer, bool threaded,
-                       bool inertial, LoopClosingParams params, std::unique_ptr<vpr::GlobalDescriptor> descriptor)
+                       bool inertial, LoopClosingParams params, std::unique_ptr<vpr::GlobalDescriptor> descriptor,
+                       std::unique_ptr<vpr::GlobalDescriptor> frame_descriptor)
     : map_(map), mapper_(mapper), tracker_(tracker), relocalizer_(relocalizer), threaded_(threaded),
-      inertial_(inertial), params_(params), descriptor_(std::move(descriptor)) {
+      inertial_(inertial), params_(params), descriptor_(std::move(descriptor)),
+      frame_descriptor_(descriptor_ ? std::move(frame_descriptor) : nullptr) {
   if (descriptor_) {
     retriever_ = std::make_unique<place::GlobalRetriever>(static_cast<std::size_t>(descriptor_->dimension()),
                                                           params_.retriever);
@@ -157,6 +159,21 @@ std::vector<place::KeyframeId> LoopCloser::retriever_candidates(const KeyFrame& 
   s.candidates += static_cast<int>(candidates.size());
   s.queries.push_back(std::move(q));
   return candidates;
+}
+
+std::vector<place::KeyframeId> LoopCloser::relocalization_candidates(const Frame& frame) {
+  std::vector<place::KeyframeId> out;
+  if (!frame_descriptor_ || !retriever_ || frame.left_image.empty() || retriever_->size() == 0) return out;
+  const std::vector<float> d = frame_descriptor_->describe(frame.left_image);
+  double norm2 = 0.0;
+  for (const float v : d) norm2 += static_cast<double>(v) * v;
+  if (std::isfinite(norm2) && std::fabs(std::sqrt(norm2) - 1.0) <= 1e-3)
+    for (const place::RetrievalMatch& m : retriever_->rank_all(d))
+      if (!map_.all_keyframes().at(m.id)->bad) out.push_back(m.id);
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++stats_.retriever.relocalization_queries;
+  stats_.retriever.relocalization_candidates += static_cast<int>(out.size());
+  return out;
 }
 
 void LoopCloser::process(KeyFrame* kf) {

@@ -78,8 +78,14 @@ bool Relocalizer::relocalize(Frame& frame) {
   if (database_.size() == 0 || frame.size() == 0) return false;
   const place::BowTransform query = vocabulary_->transform(frame.features->descriptors, kFeatureVectorLevelsUp);
   const detail::MapCovisibility graph(map_);
-  for (const place::PlaceCandidate& c : database_.relocalization_candidates(query.bow, graph)) {
-    KeyFrame& candidate = *map_.all_keyframes().at(c.id);
+  std::vector<place::KeyframeId> order;
+  if (global_candidates_)
+    for (const place::KeyframeId id : global_candidates_(frame))
+      if (database_.contains(id) && !map_.all_keyframes().at(id)->bad) order.push_back(id);
+  for (const place::PlaceCandidate& c : database_.relocalization_candidates(query.bow, graph))
+    if (std::find(order.begin(), order.end(), c.id) == order.end()) order.push_back(c.id);
+  for (const place::KeyframeId id : order) {
+    KeyFrame& candidate = *map_.all_keyframes().at(id);
     if (relocalize_against(candidate, query.features, frame)) {
       frame.reference = &candidate;
       return true;

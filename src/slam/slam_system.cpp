@@ -22,7 +22,8 @@ double thread_cpu_ms() {
 }
 }  // namespace
 
-SlamSystem::SlamSystem(FrameContext context, SlamConfig config, std::unique_ptr<vpr::GlobalDescriptor> place_descriptor)
+SlamSystem::SlamSystem(FrameContext context, SlamConfig config, std::unique_ptr<vpr::GlobalDescriptor> place_descriptor,
+                       std::unique_ptr<vpr::GlobalDescriptor> relocalization_descriptor)
     : context_(std::make_shared<const FrameContext>(std::move(context))), config_(config), tracker_(map_, config),
       mapper_(map_, !config.sequential) {
   context_->camera.validate();
@@ -47,7 +48,11 @@ SlamSystem::SlamSystem(FrameContext context, SlamConfig config, std::unique_ptr<
     LoopClosingParams params;
     params.retriever.exclude_recent = static_cast<std::size_t>(config_.place_exclude_recent);
     loop_closer_ = std::make_unique<LoopCloser>(map_, mapper_, tracker_, *relocalizer_, !config_.sequential,
-                                                config_.inertial, params, std::move(place_descriptor));
+                                                config_.inertial, params, std::move(place_descriptor),
+                                                std::move(relocalization_descriptor));
+    if (loop_closer_->uses_images())
+      relocalizer_->set_global_candidates(
+          [closer = loop_closer_.get()](const Frame& frame) { return closer->relocalization_candidates(frame); });
   }
   if (inertial_ || loop_closer_)
     mapper_.set_keyframe_hook([this](KeyFrame* kf) {
@@ -164,6 +169,7 @@ FrameReport SlamSystem::process(std::int64_t timestamp_ns, StereoFeatures featur
   auto frame_features = FrameFeatures::from_stereo(std::move(features), context_->camera);
   for (const float d : frame_features->depth) report.stereo_points += d > 0 ? 1 : 0;
   Frame frame(next_frame_id_++, timestamp_ns, context_, std::move(frame_features));
+  if (loop_closer_ && loop_closer_->uses_images()) frame.left_image = left_image;
 
   const bool idle = mapper_.idle();
   const int queued = mapper_.queued();

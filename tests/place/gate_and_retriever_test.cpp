@@ -1,5 +1,6 @@
 // The adaptive gate on synthetic score streams, and retrieval by global descriptors.
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -89,6 +90,22 @@ TEST(GlobalRetriever, ExcludesTheLastTwentyAndReturnsTheTopFive) {
   EXPECT_EQ(top.survivors[1].id, 104u);  // mix 0 too: equal score, larger id
   for (std::size_t i = 1; i < top.survivors.size(); ++i)
     EXPECT_GE(top.survivors[i - 1].score, top.survivors[i].score);
+}
+
+// Relocalization ranks every stored keyframe, the most recent included, by the same threshold.
+TEST(GlobalRetriever, RankAllIncludesTheRecentKeyframes) {
+  GlobalRetriever retriever(64);
+  for (KeyframeId k = 0; k < 30; ++k) retriever.add(k, unit(64, k % 10, 63, 0.0f));
+  const std::vector<RetrievalMatch> ranked = retriever.rank_all(unit(64, 9, 63, 0.0f));
+  ASSERT_EQ(ranked.size(), 3u);  // keyframes 9, 19 and 29: cosine 1, ties by id
+  EXPECT_EQ(ranked[0].id, 9u);
+  EXPECT_EQ(ranked[1].id, 19u);
+  EXPECT_EQ(ranked[2].id, 29u);
+  EXPECT_TRUE(retriever.query(unit(64, 9, 63, 0.0f)).survivors.size() == 1u) << "query() scores only keyframe 9";
+  EXPECT_TRUE(retriever.rank_all(unit(64, 62, 63, 0.0f)).empty()) << "nothing reaches the threshold";
+  for (KeyframeId k = 30; k < 40; ++k) retriever.add(k, unit(64, 9, 63, 0.0f));
+  EXPECT_EQ(retriever.rank_all(unit(64, 9, 63, 0.0f)).size(), 5u);  // at most K
+  EXPECT_THROW(retriever.rank_all(std::vector<float>(3, 0.0f)), std::invalid_argument);
 }
 
 TEST(GlobalRetriever, EachQueryAddsItsBestScoreToTheGate) {

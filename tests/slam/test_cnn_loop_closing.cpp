@@ -219,6 +219,47 @@ TEST(CnnLoopClosing, TheLastDeltaKeyframesAreNeverCandidatesAndTheGateJudgesByEa
   EXPECT_TRUE(adaptive_seen) << "the scene must reach the gate's 10 scores";
 }
 
+// Relocalization asks the retriever with a lost frame's image: the recent keyframes count too.
+TEST(CnnLoopClosing, RelocalizationCandidatesIncludeTheLastDeltaKeyframes) {
+  CnnLoopScene s;
+  build(s, 14);
+  SlamConfig config;
+  config.sequential = true;
+  LocalMapper mapper(s.map, false);
+  Tracker tracker(s.map, config);
+  Relocalizer relocalizer(s.map, s.vocabulary);
+  for (KeyFrame* kf : s.keyframes) relocalizer.add(*kf);
+  LoopCloser closer(s.map, mapper, tracker, relocalizer, false, false, LoopClosingParams{}, tiny_descriptor(),
+                    tiny_descriptor());
+  Frame lost;
+  {
+    std::lock_guard<std::mutex> lock(s.map.mutex());
+    EXPECT_TRUE(closer.relocalization_candidates(lost).empty()) << "no keyframe described yet";
+  }
+  for (KeyFrame* kf : s.keyframes) {
+    closer.insert(kf);
+    closer.run_queued();
+  }
+  closer.flush();
+  std::mt19937 noise(5);
+  lost.left_image = blocks_image(1000, noise);  // place A
+  std::vector<place::KeyframeId> ids;
+  {
+    std::lock_guard<std::mutex> lock(s.map.mutex());
+    ids = closer.relocalization_candidates(lost);
+  }
+  ASSERT_EQ(ids.size(), 5u);
+  bool recent = false;
+  for (const place::KeyframeId id : ids) {
+    EXPECT_TRUE(is_old(id) || id >= kOld + kElsewhere - kLookAlikes) << "keyframe " << id << " does not look like A";
+    recent = recent || id + kDelta >= s.keyframes.size();
+  }
+  EXPECT_TRUE(recent);
+  const LoopClosingStats stats = closer.stats();
+  EXPECT_EQ(stats.retriever.relocalization_queries, 1);
+  EXPECT_EQ(stats.retriever.relocalization_candidates, 5);
+}
+
 TEST(CnnLoopClosing, IsDeterministic) {
   CnnLoopScene a, b;
   build(a, 13);

@@ -72,6 +72,28 @@ Frame query(const RelocScene& s, const Rigid3& T_cw, int flipped, std::mt19937& 
 
 const Rigid3 kQueryPose{so3_exp({0.01, 0.05, -0.02}), {-0.3, 0.05, 0.1}};
 
+// --place-recognition cnn: the retriever's candidates are tried before BoW's; ids that are not
+// in the database (another map, unknown) are skipped.
+TEST(Relocalizer, TriesTheGlobalCandidatesFirst) {
+  for (const std::uint64_t first : {0u, 2u}) {
+    RelocScene s;
+    build(s, 3);
+    Relocalizer reloc(s.map, s.vocabulary);
+    for (KeyFrame* kf : s.kfs) reloc.add(*kf);
+    int calls = 0;
+    reloc.set_global_candidates([&](const Frame&) {
+      ++calls;
+      return std::vector<place::KeyframeId>{99, s.kfs[first]->id};
+    });
+    std::mt19937 rng(4);
+    std::vector<int> index_of;
+    Frame f = query(s, kQueryPose, 3, rng, index_of);
+    ASSERT_TRUE(reloc.relocalize(f));
+    EXPECT_EQ(calls, 1);
+    EXPECT_EQ(f.reference, s.kfs[first]);
+  }
+}
+
 TEST(Relocalizer, PlacesAFrameInTheMap) {
   RelocScene s;
   build(s, 3);

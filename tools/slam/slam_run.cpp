@@ -32,6 +32,8 @@ std::string frame_progress_text(ProgressDisplay::Mode mode, std::size_t done, st
 
 RunSummary run_slam(const SlamOptions& options) {
   std::unique_ptr<vpr::GlobalDescriptor> place_descriptor = load_place_descriptor(options);
+  // A second instance for the tracking thread's relocalization (an instance serves one thread).
+  std::unique_ptr<vpr::GlobalDescriptor> relocalization_descriptor = load_place_descriptor(options);
   std::unique_ptr<io::StereoSequence> sequence;
   try {
     sequence = io::StereoSequence::open(options.sequence);
@@ -91,7 +93,7 @@ RunSummary run_slam(const SlamOptions& options) {
   if (place_descriptor && !context.vocabulary)
     usage_error("--place-recognition cnn verifies its candidates by bag of words and needs a vocabulary (" +
                 vocabulary.file + ")");
-  slam::SlamSystem system(context, config, std::move(place_descriptor));
+  slam::SlamSystem system(context, config, std::move(place_descriptor), std::move(relocalization_descriptor));
   std::optional<RunSummary::MapFile> loaded_map;
   if (!options.load_map.empty()) {
     if (!context.vocabulary) usage_error("--load-map needs a vocabulary to relocalize in the map (" + vocabulary.file + ")");

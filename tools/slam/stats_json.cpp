@@ -106,6 +106,8 @@ void write_stats_json(const std::filesystem::path& file, const SlamOptions& opti
       p["survivors"] = r.survivors;
       p["candidates"] = r.candidates;
       p["loops_accepted"] = r.accepted;
+      p["relocalization_queries"] = r.relocalization_queries;
+      p["relocalization_candidates"] = r.relocalization_candidates;
     }
   }
   auto& s = j["summary"];

@@ -45,6 +45,10 @@ class GlobalRetriever {
   /// distribution, then the keyframe is stored. So the distribution is the best score of each
   /// earlier query, and a query is judged by the scores before it.
   Retrieval query_and_add(KeyframeId id, std::vector<float> descriptor);
+  /// Relocalization: the stored keyframes, the last exclude_recent included, scoring at least the
+  /// current threshold against `descriptor`, best first (ties by smaller id), at most K. No state
+  /// changes.
+  std::vector<RetrievalMatch> rank_all(const std::vector<float>& descriptor) const;
   /// Stores a keyframe without a query. Throws std::invalid_argument for a repeated id or a
   /// descriptor of the wrong dimension, not finite, or not of unit length (within 1e-3).
   void add(KeyframeId id, std::vector<float> descriptor);
@@ -55,6 +59,8 @@ class GlobalRetriever {
 
  private:
   void check(const std::vector<float>& descriptor, const char* what) const;
+  double score(std::size_t k, const std::vector<float>& descriptor) const;
+  void keep_best(std::vector<RetrievalMatch>& passing) const;
 
   std::size_t dimension_;
   RetrieverParams params_;

@@ -28,6 +28,9 @@ struct Frame {
   NavState nav;
   bool has_nav = false;
   std::shared_ptr<const ImuPreintegration> imu_from_last_frame, imu_from_last_keyframe;
+  // --place-recognition cnn: the left image (shared, not copied), for the CNN descriptor of a
+  // lost frame's relocalization candidates; empty otherwise.
+  cv::Mat left_image;
 
   Frame() = default;
   Frame(std::uint64_t id, std::int64_t timestamp_ns, std::shared_ptr<const FrameContext> ctx,

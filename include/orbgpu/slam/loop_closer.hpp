@@ -76,6 +76,7 @@ struct RetrieverStats {
   int survivors = 0;        // summed over the queries
   int candidates = 0;       // survivors passed on (neither culled nor covisible), summed
   int accepted = 0;         // loops accepted at a retriever candidate
+  int relocalization_queries = 0, relocalization_candidates = 0;  // lost frames described, keyframes offered
   std::vector<RetrieverQuery> queries;  // in keyframe order
 };
 
@@ -100,9 +101,12 @@ class LoopCloser {
  public:
   // `relocalizer` holds the keyframe database (its keyframes added by tracking) and the
   // vocabulary; `inertial`: stereo-inertial run (the correction is 4-DoF once the IMU is initialized).
-  // `descriptor`: the CNN global descriptor for the retriever's candidate step (null: BoW).
+  // `descriptor`: the CNN global descriptor for the retriever's candidate step (null: BoW);
+  // `frame_descriptor`: another instance of the same model for relocalization_candidates() (it
+  // runs in the tracking thread; null: none).
   LoopCloser(Map& map, LocalMapper& mapper, Tracker& tracker, const Relocalizer& relocalizer, bool threaded,
-             bool inertial, LoopClosingParams params = {}, std::unique_ptr<vpr::GlobalDescriptor> descriptor = nullptr);
+             bool inertial, LoopClosingParams params = {}, std::unique_ptr<vpr::GlobalDescriptor> descriptor = nullptr,
+             std::unique_ptr<vpr::GlobalDescriptor> frame_descriptor = nullptr);
   ~LoopCloser();
   LoopCloser(const LoopCloser&) = delete;
   LoopCloser& operator=(const LoopCloser&) = delete;
@@ -118,6 +122,10 @@ class LoopCloser {
   LoopClosingStats stats() const;
   // Whether keyframes need KeyFrame::place_image (a global descriptor is in use).
   bool uses_images() const { return descriptor_ != nullptr; }
+  // Relocalization of a lost frame (the tracker, under the map's lock): the keyframes of the
+  // retriever scoring at least the gate's threshold against the descriptor of frame.left_image,
+  // the last delta included, best first, at most K; empty without an image or a frame descriptor.
+  std::vector<place::KeyframeId> relocalization_candidates(const Frame& frame);
 
  private:
   void run();
@@ -143,7 +151,7 @@ class LoopCloser {
   std::uint64_t last_loop_kf_ = 0;
   bool any_loop_ = false;
   int map_count_ = 1;
-  std::unique_ptr<vpr::GlobalDescriptor> descriptor_;
+  std::unique_ptr<vpr::GlobalDescriptor> descriptor_, frame_descriptor_;
   std::unique_ptr<place::GlobalRetriever> retriever_;  // with descriptor_; emptied for a new map
 
   mutable std::mutex mutex_;  // queue, stats, busy_

@@ -3,6 +3,7 @@
 // keyframe database over the map's keyframes, candidates by bag of words, matches by vocabulary
 // node, EPnP in RANSAC, pose optimization and a search by projection for more matches.
 // Used by the tracker under the map's mutex.
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -40,6 +41,11 @@ class Relocalizer {
   const place::KeyframeDatabase& database() const { return database_; }
   const std::shared_ptr<const place::Vocabulary>& vocabulary() const { return vocabulary_; }
 
+  // Candidates from elsewhere (the CNN retriever, LoopCloser::relocalization_candidates), tried
+  // before the bag-of-words ones; called under the map's lock. Null: BoW only.
+  using GlobalCandidates = std::function<std::vector<place::KeyframeId>(const Frame&)>;
+  void set_global_candidates(GlobalCandidates candidates) { global_candidates_ = std::move(candidates); }
+
   // Tries to place `frame` in the map. On success frame.T_cw is set, frame.points holds the
   // inlier matches and frame.reference the candidate it was found against; on failure the frame
   // has no matches.
@@ -54,6 +60,7 @@ class Relocalizer {
   RelocalizationParams params_;
   place::KeyframeDatabase database_;
   std::vector<KeyFrame*> keyframes_;  // those in the database, in the order they were added
+  GlobalCandidates global_candidates_;
 };
 
 }  // namespace orbgpu::slam

@@ -55,8 +55,10 @@ class SlamSystem {
  public:
   // `place_descriptor` (--place-recognition cnn): loop candidates come from the CNN retriever
   // (LoopCloser) instead of the keyframe database; needs a vocabulary and loop closing, else
-  // std::invalid_argument. Null: bag of words.
-  SlamSystem(FrameContext context, SlamConfig config, std::unique_ptr<vpr::GlobalDescriptor> place_descriptor = nullptr);
+  // std::invalid_argument. Null: bag of words. `relocalization_descriptor`: a second instance of
+  // the same model, for the relocalization candidates of lost frames (tracking thread; null: BoW's).
+  SlamSystem(FrameContext context, SlamConfig config, std::unique_ptr<vpr::GlobalDescriptor> place_descriptor = nullptr,
+             std::unique_ptr<vpr::GlobalDescriptor> relocalization_descriptor = nullptr);
   ~SlamSystem();
   SlamSystem(const SlamSystem&) = delete;
   SlamSystem& operator=(const SlamSystem&) = delete;
