@@ -95,6 +95,20 @@ PreintegratedDeltas PreintegratedDeltas::of(const ImuPreintegration& p) {
   return d;
 }
 
+PreintegratedDeltas PreintegratedDeltas::of(const ImuPreintegration& p, const Matrix9d& added_covariance) {
+  if (!added_covariance.allFinite()) throw std::invalid_argument("inertial residual: the added covariance is not finite");
+  PreintegratedDeltas d = of(p);
+  if (added_covariance.isZero(0.0)) return d;
+  const Matrix9d C = p.covariance().topLeftCorner<9, 9>() + added_covariance;
+  const Eigen::SelfAdjointEigenSolver<Matrix9d> eig(0.5 * (C + C.transpose()));
+  const double floor = eig.eigenvalues().maxCoeff() * 1e-12;
+  Eigen::Matrix<double, 9, 1> inverse_root = Eigen::Matrix<double, 9, 1>::Zero();
+  for (int k = 0; k < 9; ++k)
+    if (eig.eigenvalues()(k) > floor) inverse_root(k) = 1.0 / std::sqrt(eig.eigenvalues()(k));
+  d.sqrt_information = inverse_root.asDiagonal() * eig.eigenvectors().transpose();
+  return d;
+}
+
 BodyPose body_pose(const Rigid3& T0_cw, const double* update, const Rigid3& T_cb) {
   const Eigen::Vector3d w = vec3(update), t = vec3(update + 3);
   const Eigen::Matrix3d E = so3_exp(w);
@@ -137,8 +151,8 @@ Eigen::Matrix3d gravity_rotation(const Eigen::Matrix3d& R_wg0, const double* ab)
 }
 
 InertialGravityCost::InertialGravityCost(const ImuPreintegration& preintegration, const Rigid3& T_wb_i, const Rigid3& T_wb_j,
-                                         const Eigen::Matrix3d& R_wg0)
-    : d_(PreintegratedDeltas::of(preintegration)), T_wb_i_(T_wb_i), T_wb_j_(T_wb_j), R_wg0_(R_wg0) {}
+                                         const Eigen::Matrix3d& R_wg0, const Matrix9d& pose_covariance)
+    : d_(PreintegratedDeltas::of(preintegration, pose_covariance)), T_wb_i_(T_wb_i), T_wb_j_(T_wb_j), R_wg0_(R_wg0) {}
 
 bool InertialGravityCost::Evaluate(double const* const* parameters, double* residuals, double** jacobians) const {
   const Eigen::Vector3d theta(parameters[4][0], parameters[4][1], 0.0);

@@ -25,6 +25,9 @@ struct PreintegratedDeltas {
   Matrix9d sqrt_information;  // S with S^T S = information()
   // Throws std::invalid_argument for an empty preintegration.
   static PreintegratedDeltas of(const ImuPreintegration& p);
+  // Whitened by the inverse of the deltas' covariance plus `added_covariance` (9x9, positive
+  // semi-definite: the noise of what the residual is conditioned on, e.g. fixed poses).
+  static PreintegratedDeltas of(const ImuPreintegration& p, const Matrix9d& added_covariance);
 };
 
 // S with S^T S = info, for a symmetric positive semi-definite info (eigen-decomposition).
@@ -54,9 +57,12 @@ class InertialCost final : public ceres::SizedCostFunction<9, 6, 3, 3, 3, 6, 3> 
 // The initializer's variant: body poses fixed, gravity g = R_wg (0, 0, -9.81) with
 // R_wg = R_wg0 Exp((a, b, 0)): a 2-DoF update (rotation about gravity is unobservable).
 // Blocks: velocity i [3], velocity j [3], gyro bias [3], accel bias [3], gravity update (a, b) [2].
+// `pose_covariance` (9x9, residual order) is the part of the residual's covariance that comes
+// from the fixed poses' own errors; zero: the poses are taken as exact.
 class InertialGravityCost final : public ceres::SizedCostFunction<9, 3, 3, 3, 3, 2> {
  public:
-  InertialGravityCost(const ImuPreintegration& preintegration, const Rigid3& T_wb_i, const Rigid3& T_wb_j, const Eigen::Matrix3d& R_wg0);
+  InertialGravityCost(const ImuPreintegration& preintegration, const Rigid3& T_wb_i, const Rigid3& T_wb_j, const Eigen::Matrix3d& R_wg0,
+                      const Matrix9d& pose_covariance = Matrix9d::Zero());
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
 
  private:

@@ -46,6 +46,19 @@ Eigen::Matrix3d rotation_to_gravity(const Eigen::Vector3d& down) {
 
 }  // namespace
 
+Matrix9d fixed_pose_covariance(double dt, const InertialInitOptions& options) {
+  const double sr = options.keyframe_rotation_sigma_rad, sp = options.keyframe_position_sigma_m;
+  if (!(sr >= 0) || !(sp >= 0) || !std::isfinite(sr) || !std::isfinite(sp))
+    throw std::invalid_argument("inertial initialization: the keyframe pose sigmas must be finite and not negative");
+  Matrix9d C = Matrix9d::Zero();
+  // Rotation: both attitudes. Velocity: keyframe i's attitude error turns the velocity change,
+  // about g dt. Position: both positions, and the attitude turning 0.5 g dt^2.
+  C.block<3, 3>(0, 0).diagonal().setConstant(2 * sr * sr);
+  C.block<3, 3>(3, 3).diagonal().setConstant(std::pow(sr * kGravityMagnitude * dt, 2));
+  C.block<3, 3>(6, 6).diagonal().setConstant(2 * sp * sp + std::pow(sr * 0.5 * kGravityMagnitude * dt * dt, 2));
+  return C;
+}
+
 InertialExcitation measure_excitation(const InertialInitInput& input, const InertialInitOptions& options) {
   validate(input);
   const std::vector<Rigid3> T_wb = body_poses(input);
@@ -104,8 +117,11 @@ InertialInitResult initialize_inertial(const InertialInitInput& input, const Ine
     ceres::Problem::Options problem_options;
     problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
     ceres::Problem problem(problem_options);
-    for (std::size_t k = 0; k + 1 < n; ++k)
-      problem.AddResidualBlock(new InertialGravityCost(*preint[k], T_wb[k], T_wb[k + 1], R_wg0), nullptr, v[k].data(), v[k + 1].data(), bg, ba, ab);
+    std::vector<ceres::ResidualBlockId> inertial_blocks;
+    for (std::size_t k = 0; k + 1 < n; ++k) {
+      auto* cost = new InertialGravityCost(*preint[k], T_wb[k], T_wb[k + 1], R_wg0, fixed_pose_covariance(preint[k]->dt(), options));
+      inertial_blocks.push_back(problem.AddResidualBlock(cost, nullptr, v[k].data(), v[k + 1].data(), bg, ba, ab));
+    }
     problem.AddResidualBlock(new BiasPriorCost(input.prior_bias.gyro, options.gyro_prior_information), nullptr, bg);
     problem.AddResidualBlock(new BiasPriorCost(input.prior_bias.accel, options.accel_prior_information), nullptr, ba);
 
@@ -126,6 +142,12 @@ InertialInitResult initialize_inertial(const InertialInitInput& input, const Ine
       result.message = "the solver failed: " + summary.message;
       return result;
     }
+    ceres::Problem::EvaluateOptions evaluate;
+    evaluate.residual_blocks = inertial_blocks;
+    evaluate.num_threads = 1;
+    double inertial_cost = 0;
+    problem.Evaluate(evaluate, &inertial_cost, nullptr, nullptr, nullptr);
+    result.normalized_cost = 2 * inertial_cost / (9.0 * static_cast<double>(n - 1));
     const ImuBias estimate{Eigen::Vector3d(bg[0], bg[1], bg[2]), Eigen::Vector3d(ba[0], ba[1], ba[2])};
     const bool moved = std::any_of(preint.begin(), preint.end(), [&](const ImuPreintegration* p) { return p->needs_reintegration(estimate); });
     if (!moved || round >= options.max_relinearizations) {

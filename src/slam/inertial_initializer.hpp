@@ -38,6 +38,12 @@ struct InertialInitOptions {
   // Bias priors as ORB-SLAM3's first stereo initialization (InitializeIMU(1e2, 1e5)).
   double gyro_prior_information = 1e2;   // 1 / (rad/s)^2
   double accel_prior_information = 1e5;  // 1 / (m/s^2)^2
+  // The keyframe poses are held fixed but are not exact. Their errors (per keyframe and axis)
+  // enter each residual's covariance: over a short interval a millimetre of position error reads
+  // as a large acceleration, which the IMU's own covariance alone would trust and put into the
+  // accelerometer bias. 0 takes the poses as exact.
+  double keyframe_position_sigma_m = 0.002;
+  double keyframe_rotation_sigma_rad = 0.001;
   int max_iterations = 100;
   // Solves again, the preintegrations re-linearized (copies) at the estimate, while the bias
   // moved past ImuPreintegration's reintegration thresholds; at most this many extra solves.
@@ -61,12 +67,19 @@ struct InertialInitResult {
   std::vector<Eigen::Vector3d> velocities;             // v_wb per keyframe, visual world
   ImuBias bias;
   double initial_cost = 0, final_cost = 0;
+  // The final inertial residuals' mean squared whitened norm per dimension (about 1 when the
+  // noise model and the poses agree with the measurements).
+  double normalized_cost = 0;
   int iterations = 0;
 };
 
 // Throws std::invalid_argument for inconsistent input (sizes, null or empty preintegrations,
 // non-finite poses, fewer than two keyframes).
 InertialExcitation measure_excitation(const InertialInitInput& input, const InertialInitOptions& options = {});
+
+// The covariance (residual order: rotation, velocity, position) that the errors of two fixed
+// keyframe poses dt apart add to an inertial residual between them.
+Matrix9d fixed_pose_covariance(double dt, const InertialInitOptions& options);
 
 // Deterministic (one thread, blocks added in keyframe order). Does not solve, and says why,
 // when the excitation is not sufficient. Throws as measure_excitation.

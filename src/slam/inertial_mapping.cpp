@@ -124,7 +124,8 @@ bool InertialMapping::initialize(KeyFrame* kf, bool refinement) {
        << result.excitation.rotation_rad << " rad; gravity in the " << (refinement ? "previous" : "visual")
        << " world (" << g_visual.x() << ", " << g_visual.y() << ", " << g_visual.z() << "), gyro bias ("
        << result.bias.gyro.x() << ", " << result.bias.gyro.y() << ", " << result.bias.gyro.z() << ") rad/s, accel bias ("
-       << result.bias.accel.x() << ", " << result.bias.accel.y() << ", " << result.bias.accel.z() << ") m/s^2";
+       << result.bias.accel.x() << ", " << result.bias.accel.y() << ", " << result.bias.accel.z() << ") m/s^2, normalized cost "
+       << result.normalized_cost;
   if (!refinement) {
     initialized_ = true;
     initialized_at_ns_ = kf->timestamp_ns;

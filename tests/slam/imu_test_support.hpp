@@ -20,17 +20,18 @@ struct Wave {
   double amplitude, omega, phase;  // amplitude * sin(omega t + phase)
 };
 
-// offset + sum of waves, with its first and second derivatives.
+// offset + slope t + sum of waves, with its first and second derivatives.
 struct Signal {
   double offset = 0;
   std::vector<Wave> waves;
+  double slope = 0;
   double value(double t) const {
-    double s = offset;
+    double s = offset + slope * t;
     for (const Wave& w : waves) s += w.amplitude * std::sin(w.omega * t + w.phase);
     return s;
   }
   double d1(double t) const {
-    double s = 0;
+    double s = slope;
     for (const Wave& w : waves) s += w.amplitude * w.omega * std::cos(w.omega * t + w.phase);
     return s;
   }
@@ -120,6 +121,16 @@ inline AnalyticTrajectory wavy_trajectory() {
   t.yaw = {0.4, {{0.5, 0.9, 0.2}, {0.1, 2.3, 1.3}}};
   t.pitch = {0.05, {{0.25, 1.3, 0.9}, {0.05, 3.1, 0.1}}};
   t.roll = {-0.1, {{0.2, 1.1, 2.2}, {0.04, 3.7, 0.6}}};
+  return t;
+}
+
+// A body moving at a constant velocity (0.8 m/s) at a fixed tilted attitude.
+inline AnalyticTrajectory constant_velocity_trajectory() {
+  AnalyticTrajectory t;
+  t.position = {Signal{0.5, {}, 0.6}, Signal{-0.3, {}, -0.5}, Signal{1.2, {}, 0.1}};
+  t.yaw = {0.7, {}};
+  t.pitch = {0.1, {}};
+  t.roll = {-0.05, {}};
   return t;
 }
 

@@ -238,5 +238,18 @@ TEST(SquareRootInformation, SquaresBackToTheInformation) {
   EXPECT_LT((S.transpose() * S - info).norm(), 1e-9 * info.norm());
 }
 
+TEST(PreintegratedDeltas, AddedCovarianceWhitensByTheSum) {
+  const ImuPreintegration& p = edge().preint;
+  Matrix9d added = Matrix9d::Zero();
+  added.diagonal() << 2e-6, 2e-6, 2e-6, 4e-5, 4e-5, 4e-5, 8e-6, 8e-6, 8e-6;
+  const Matrix9d S = detail::PreintegratedDeltas::of(p, added).sqrt_information;
+  const Matrix9d C = p.covariance().topLeftCorner<9, 9>() + added;
+  EXPECT_LT((S.transpose() * S * C - Matrix9d::Identity()).norm(), 1e-9);
+  // Nothing added: the preintegration's own whitening.
+  EXPECT_EQ(detail::PreintegratedDeltas::of(p, Matrix9d::Zero()).sqrt_information, detail::PreintegratedDeltas::of(p).sqrt_information);
+  added(0, 0) = std::nan("");
+  EXPECT_THROW((void)detail::PreintegratedDeltas::of(p, added), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace orbgpu::slam

@@ -35,8 +35,16 @@ ImuBias true_bias(double accel_scale) {
   return b;
 }
 
-// Keyframes every 0.25 s of a trajectory seen in a visual world rotated by R_vw from the
-// gravity-aligned one, with noisy 200 Hz IMU samples (EuRoC's noise) carrying `bias`.
+// How the keyframes are spaced and how wrong the visual map has their poses.
+struct KeyframeLayout {
+  std::vector<double> periods_s{0.25};  // the intervals, repeated in turn
+  double position_sigma_m = 0;         // per axis, white, per keyframe
+  double rotation_sigma_rad = 0;
+};
+
+// Keyframes over `span_s` of a trajectory seen in a visual world rotated by R_vw from the
+// gravity-aligned one (every 0.25 s and exact unless `layout` says otherwise), with noisy 200 Hz
+// IMU samples (EuRoC's noise) carrying `bias`.
 struct Scenario {
   Eigen::Matrix3d R_vw = so3_exp(Eigen::Vector3d(0.4, -0.3, 1.2));
   ImuBias bias;
@@ -44,21 +52,25 @@ struct Scenario {
   std::vector<ImuPreintegration> preintegrations;
   std::vector<Eigen::Vector3d> v_true;  // visual world
 
-  Scenario(const AnalyticTrajectory& traj, double start_s, double span_s, const ImuBias& b, std::uint64_t seed) : bias(b) {
+  Scenario(const AnalyticTrajectory& traj, double start_s, double span_s, const ImuBias& b, std::uint64_t seed,
+           const KeyframeLayout& layout = {})
+      : bias(b) {
     const ImuNoise noise;  // 200 Hz
     std::mt19937_64 rng(seed);
     const std::int64_t t0 = static_cast<std::int64_t>(start_s * 1e9) + 1'300'000;  // off the sample grid
-    const std::int64_t period = kSecond / 4;
-    const int intervals = static_cast<int>(std::lround(span_s / 0.25));
-    const ImuMeasurements samples = traj.samples(t0 - 20'000'000 - 1'300'000, t0 + intervals * period + 20'000'000, 5'000'000, bias, &noise, &rng);
+    std::vector<std::int64_t> times{t0};
+    for (std::size_t k = 0; static_cast<double>(times.back() - t0) * 1e-9 < span_s - 1e-6; ++k)
+      times.push_back(times.back() + static_cast<std::int64_t>(std::llround(layout.periods_s[k % layout.periods_s.size()] * 1e9)));
+    const ImuMeasurements samples = traj.samples(t0 - 20'000'000 - 1'300'000, times.back() + 20'000'000, 5'000'000, bias, &noise, &rng);
     const Rigid3 T_bc = body_from_camera();
-    for (int k = 0; k <= intervals; ++k) {
-      const std::int64_t t = t0 + k * period;
-      const testing::BodyTruth s = traj.at(static_cast<double>(t) * 1e-9);
-      const Rigid3 T_vb{R_vw * s.R_wb, R_vw * s.p};
+    std::normal_distribution<double> unit(0.0, 1.0);
+    const auto noise3 = [&](double sigma) -> Eigen::Vector3d { return Eigen::Vector3d(unit(rng), unit(rng), unit(rng)) * sigma; };
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      const testing::BodyTruth s = traj.at(static_cast<double>(times[k]) * 1e-9);
+      const Rigid3 T_vb{R_vw * s.R_wb * so3_exp(noise3(layout.rotation_sigma_rad)), R_vw * s.p + noise3(layout.position_sigma_m)};
       T_cw.push_back((T_vb * T_bc).inverse());
       v_true.push_back(R_vw * s.v);
-      if (k > 0) preintegrations.push_back(ImuPreintegration::from_samples(samples, t - period, t, ImuBias{}, noise));
+      if (k > 0) preintegrations.push_back(ImuPreintegration::from_samples(samples, times[k - 1], times[k], ImuBias{}, noise));
     }
   }
 
@@ -95,6 +107,7 @@ TEST(InertialInitializer, RecoversAnAccelBiasUnderAWeakPrior) {
   const Scenario s(testing::wavy_trajectory(), 1.0, 2.5, true_bias(1.0), 11);
   InertialInitOptions options;
   options.accel_prior_information = 1e2;
+  options.keyframe_position_sigma_m = options.keyframe_rotation_sigma_rad = 0;  // the poses are exact here
   const InertialInitResult r = detail::initialize_inertial(s.input(), options);
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_LT(s.gravity_error_deg(r), 0.3);
@@ -122,6 +135,64 @@ TEST(InertialInitializer, StaticInputIsNotEnoughExcitation) {
   EXPECT_NE(r.message.find("not enough excitation"), std::string::npos) << r.message;
   EXPECT_TRUE(r.velocities.empty()) << "no estimate when there is no answer";
   EXPECT_LT(r.excitation.acceleration, 0.05);
+}
+
+TEST(InertialInitializer, ConstantVelocityIsNotEnoughExcitation) {
+  // Translation without rotation or acceleration: the accel bias is indistinguishable from tilt.
+  const Scenario s(testing::constant_velocity_trajectory(), 1.0, 3.0, true_bias(1.0), 5);
+  const InertialInitResult r = detail::initialize_inertial(s.input());
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.excitation.reason.find("rotation"), std::string::npos) << r.excitation.reason;
+  EXPECT_LT(r.excitation.rotation_rad, 1e-6);
+  EXPECT_LT(r.excitation.acceleration, 0.05);
+  EXPECT_TRUE(r.velocities.empty());
+}
+
+// A fast start (the drone preset): keyframes 0.05 to 0.25 s apart whose poses the young visual
+// map has wrong by 2 mm and 0.03 deg per axis. Over 0.05 s a millimetre of position reads as
+// about 1 m/s^2 of acceleration; taken as exact, the poses pull the estimate away (drone seed 112
+// with the wide first-frames search: an accel bias of -0.19 m/s^2 against a true -0.05, the
+// residuals 6400 times their expected size).
+TEST(InertialInitializer, NoisyPosesOverShortIntervalsDoNotCorruptTheEstimate) {
+  KeyframeLayout layout;
+  layout.periods_s = {0.05, 0.05, 0.1, 0.15, 0.25, 0.1};
+  layout.position_sigma_m = 0.002;
+  layout.rotation_sigma_rad = 0.0005;
+  const Scenario s(testing::wavy_trajectory(), 1.0, 1.4, true_bias(1.0), 19, layout);
+  InertialInitOptions options;  // ORB-SLAM3's stereo priors, the default pose sigmas
+  const InertialInitResult r = detail::initialize_inertial(s.input(), options);
+  ASSERT_TRUE(r.success) << r.message;
+  // The tight accel prior holds the bias near zero: the tilt is then at most |ba| / g (0.3 deg).
+  const double accel_error = (r.bias.accel - s.bias.accel).norm();
+  EXPECT_LT(accel_error, 1.1 * s.bias.accel.norm()) << "no worse than the prior's zero";
+  EXPECT_LT(s.gravity_error_deg(r), 0.3);
+  EXPECT_LT(s.gyro_bias_error(r), 0.1);
+  EXPECT_LT(r.normalized_cost, 3.0) << "the noise model explains the residuals";
+
+  options.keyframe_position_sigma_m = options.keyframe_rotation_sigma_rad = 0;
+  const InertialInitResult exact = detail::initialize_inertial(s.input(), options);
+  ASSERT_TRUE(exact.success) << exact.message;
+  EXPECT_GT(exact.normalized_cost, 100.0) << "the IMU's noise alone does not explain the residuals";
+  EXPECT_GT((exact.bias.accel - s.bias.accel).norm(), accel_error);
+  EXPECT_GT(s.gravity_error_deg(exact), s.gravity_error_deg(r));
+}
+
+TEST(InertialInitializer, FixedPoseCovarianceFollowsTheSigmas) {
+  InertialInitOptions options;
+  options.keyframe_position_sigma_m = 0.002;
+  options.keyframe_rotation_sigma_rad = 0.001;
+  const Matrix9d C = detail::fixed_pose_covariance(0.2, options);
+  EXPECT_DOUBLE_EQ(C(0, 0), 2e-6);
+  EXPECT_DOUBLE_EQ(C(4, 4), std::pow(0.001 * kGravityMagnitude * 0.2, 2));
+  EXPECT_DOUBLE_EQ(C(8, 8), 2 * 4e-6 + std::pow(0.001 * 0.5 * kGravityMagnitude * 0.04, 2));
+  EXPECT_EQ(C, C.transpose());
+  EXPECT_EQ(C.diagonal().asDiagonal().toDenseMatrix(), C) << "independent axes";
+  options.keyframe_position_sigma_m = options.keyframe_rotation_sigma_rad = 0;
+  EXPECT_TRUE(detail::fixed_pose_covariance(0.2, options).isZero(0.0));
+  options.keyframe_position_sigma_m = -1;
+  EXPECT_THROW((void)detail::fixed_pose_covariance(0.2, options), std::invalid_argument);
+  options.keyframe_position_sigma_m = std::nan("");
+  EXPECT_THROW((void)detail::fixed_pose_covariance(0.2, options), std::invalid_argument);
 }
 
 TEST(InertialInitializer, TooShortInputIsNotEnoughExcitation) {
