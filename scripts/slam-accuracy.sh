@@ -13,6 +13,7 @@
 #     --still-start S    orbgpu-synth --still-start S (the initialization time is also given
 #                        after the hold)
 #     --backend B        orbgpu-slam --backend (default reference)
+#     --no-loop-closing  orbgpu-slam --no-loop-closing (issue 21's loop targets are without it)
 #     --python PY        Python with numpy (default build/pyenv/bin/python, else python3)
 #
 # Examples (the runs of RESULTS.md, 60 s, one per line):
@@ -31,6 +32,8 @@ dropout=""
 still=""
 backend=reference
 python=""
+slam_options=()
+run_suffix=""
 
 die() { echo "slam-accuracy.sh: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
@@ -43,7 +46,8 @@ while [ $# -gt 0 ]; do
     --still-start) still=${2:?}; shift 2 ;;
     --backend) backend=${2:?}; shift 2 ;;
     --python) python=${2:?}; shift 2 ;;
-    -h|--help) sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --no-loop-closing) slam_options+=(--no-loop-closing); run_suffix+="-nolc"; shift ;;
+    -h|--help) sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) die "unknown option $1 (see --help)" ;;
     *) break ;;
   esac
@@ -84,15 +88,16 @@ for spec in "$@"; do
   label="$preset seed $seed, ${duration} s"
   [ -z "$dropout" ] || label+=", dropout $dropout"
   [ -z "$still" ] || label+=", still start $still s"
+  [ -z "$run_suffix" ] || label+=", no loop closing"
   row_options=()
   [ -z "$still" ] || row_options=(--motion-start "$still")
   for mode in $modes; do
-    run=$sequence-$mode
+    run=$sequence-$mode$run_suffix
     if [ ! -s "$run/stats.json" ]; then
       echo "slam-accuracy.sh: $name, $mode" >&2
       rm -rf "$run" "$run.tmp"
       "$bin/orbgpu-slam" "$sequence" --out "$run.tmp" --mode "$mode" --backend "$backend" \
-        --sequential --gt --quiet > "$run.log" 2>&1 || die "orbgpu-slam failed, see $run.log"
+        --sequential --gt --quiet "${slam_options[@]}" > "$run.log" 2>&1 || die "orbgpu-slam failed, see $run.log"
       mv "$run.tmp" "$run"
     fi
     if [ ! -s "$run/row.md" ]; then
