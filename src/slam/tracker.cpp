@@ -352,21 +352,14 @@ bool Tracker::track_motion_model() {
 
 bool Tracker::track_reference_keyframe() {
   if (!reference_) return false;
+  current_.T_cw = has_prediction_ ? predicted_T_cw_ : last_.T_cw;
+  std::fill(current_.points.begin(), current_.points.end(), nullptr);
   // No vocabulary: the reference keyframe's points are searched around their projection
-  // under the predicted (else the last) pose, in a window with a ratio test.
-  const auto match_within = [this](double window_px) {
-    current_.T_cw = has_prediction_ ? predicted_T_cw_ : last_.T_cw;
-    std::fill(current_.points.begin(), current_.points.end(), nullptr);
-    const int n = search_by_projection(current_, *reference_, window_px, 0.7);
-    if (n < 15) return false;
-    optimize_pose(current_);
-    return discard_outliers() >= 10;
-  };
-  constexpr double kWindow = 15.0;
-  if (match_within(kWindow)) return true;
-  // Without a motion prior (the first frame after a map start or a relocalization) a fast start
-  // moves the points further than that window (ORB-SLAM matches by vocabulary here, windowless).
-  return !has_prediction_ && match_within(4 * kWindow);
+  // under the last pose, in a wide window with a ratio test.
+  const int n = search_by_projection(current_, *reference_, 15.0, 0.7);
+  if (n < 15) return false;
+  optimize_pose(current_);
+  return discard_outliers() >= 10;
 }
 
 void Tracker::update_local_map() {

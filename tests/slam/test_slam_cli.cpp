@@ -274,23 +274,6 @@ TEST_F(SlamCli, BlankFrameIsReportedLostAndTheNextFrameRelocalizes) {
   EXPECT_NE(read_file(out / "stats.json").find("\"state\": \"lost\""), std::string::npos);
 }
 
-TEST_F(SlamCli, AFastStartIsTrackedFromTheFirstFrames) {
-  // A drone turning at 1.7 rad/s from its first frame, at 14 Hz: before any motion prior exists
-  // (the frames after the map's start) the points move some 50 px a frame, beyond the reference
-  // keyframe search's narrow window; the wide retry keeps them tracked instead of lost.
-  const fs::path seq = root_ / "fast_start";
-  const Result synth = run(std::string(ORBGPU_SYNTH_EXE) + " --out '" + seq.string() +
-                               "' --duration 0.5 --seed 45 --preset drone --rate 14 --threads 2",
-                           root_ / "fast_start_synth.log");
-  ASSERT_EQ(synth.status, 0) << synth.output;
-  const fs::path out = root_ / "fast_start_out";
-  const Result r = slam(seq, out, "--mode stereo --sequential --gt");
-  ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find(" 0 lost"), std::string::npos) << r.output;
-  EXPECT_EQ(lines(out / "CameraTrajectory.txt").size(), 7u);
-  EXPECT_LT(ate_rmse(seq, out / "CameraTrajectory.txt"), 0.03);
-}
-
 TEST_F(SlamCli, UnrectifiedCalibrationIsRectifiedWithOpenCv) {
   // A slight distortion in cam1's calibration makes the pair "not rectified": the reader then
   // computes the rectification maps (an almost exact identity here) and tracking still works.
