@@ -26,6 +26,7 @@ add_library(orbgpu_slam STATIC
   local_mapper.cpp
   loop_closer.cpp
   loop_correction.cpp
+  loop_snapshot.cpp
   loop_verification.cpp
   map.cpp
   map_file.cpp

@@ -6,6 +6,7 @@
 #include "essential_graph.hpp"
 #include "global_bundle_adjustment.hpp"
 #include "loop_correction.hpp"
+#include "loop_snapshot.hpp"
 #include "loop_verification.hpp"
 #include "map_covisibility.hpp"
 #include "orbgpu/slam/map_point.hpp"
@@ -103,67 +104,103 @@ void LoopCloser::run() {
 }
 
 void LoopCloser::process(KeyFrame* kf) {
-  std::unique_lock<std::mutex> map_lock(map_.mutex());
-  if (map_.map_count() != map_count_) {  // a new map: the old one's loops are gone
-    map_count_ = map_.map_count();
-    consistency_.reset();
-    any_loop_ = false;
-  }
-  const place::KeyframeDatabase& database = relocalizer_.database();
-  if (kf->bad || !database.contains(kf->id)) return;
-  if (static_cast<int>(map_.keyframe_count()) < params_.min_keyframes ||
-      (any_loop_ && kf->id < last_loop_kf_ + static_cast<std::uint64_t>(params_.keyframes_between))) {
-    consistency_.reset();
-    return;
-  }
-  const detail::MapCovisibility graph(map_);
-  const double min_score = database.lowest_connected_score(kf->id, kf->bow, graph);
-  std::vector<place::KeyframeId> candidates;
-  for (const place::PlaceCandidate& c : database.loop_candidates(kf->id, kf->bow, min_score, graph))
-    if (!map_.all_keyframes().at(c.id)->bad) candidates.push_back(c.id);
-  const std::vector<place::KeyframeId> consistent = consistency_.update(candidates, graph);
+  std::vector<KeyFrame*> consistent;
   {
+    std::lock_guard<std::mutex> map_lock(map_.mutex());
+    if (map_.map_count() != map_count_) {  // a new map: the old one's loops are gone
+      map_count_ = map_.map_count();
+      consistency_.reset();
+      any_loop_ = false;
+    }
+    const place::KeyframeDatabase& database = relocalizer_.database();
+    if (kf->bad || !database.contains(kf->id)) return;
+    if (static_cast<int>(map_.keyframe_count()) < params_.min_keyframes ||
+        (any_loop_ && kf->id < last_loop_kf_ + static_cast<std::uint64_t>(params_.keyframes_between))) {
+      consistency_.reset();
+      return;
+    }
+    const detail::MapCovisibility graph(map_);
+    const double min_score = database.lowest_connected_score(kf->id, kf->bow, graph);
+    std::vector<place::KeyframeId> candidates;
+    for (const place::PlaceCandidate& c : database.loop_candidates(kf->id, kf->bow, min_score, graph))
+      if (!map_.all_keyframes().at(c.id)->bad) candidates.push_back(c.id);
+    for (const place::KeyframeId id : consistency_.update(candidates, graph)) {
+      KeyFrame* candidate = map_.all_keyframes().at(id).get();
+      candidate->pin();  // not culled until its verification (and correction) is done
+      consistent.push_back(candidate);
+    }
     std::lock_guard<std::mutex> lock(mutex_);
     ++stats_.queries;
     stats_.candidates += static_cast<int>(candidates.size());
     stats_.detected += static_cast<int>(consistent.size());
   }
-  for (const place::KeyframeId id : consistent) {
+  bool closed = false;
+  for (KeyFrame* candidate : consistent) {
+    if (!closed) closed = verify_and_close(kf, candidate);
+    std::lock_guard<std::mutex> map_lock(map_.mutex());
+    candidate->unpin();
+  }
+}
+
+bool LoopCloser::verify_and_close(KeyFrame* kf, KeyFrame* candidate) {
+  const auto t0 = std::chrono::steady_clock::now();
+  LoopEvent event;
+  for (int attempt = 1;; ++attempt) {
+    if (attempt_loop(kf, candidate, event) == Attempt::Done) break;
+    if (attempt == kMaxAttempts) {
+      event.accepted = false;
+      break;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++stats_.verifications_redone;
+  }
+  event.ms = ms_since(t0);
+  std::lock_guard<std::mutex> lock(mutex_);
+  stats_.events.push_back(event);
+  stats_.accepted += event.accepted ? 1 : 0;
+  return event.accepted;
+}
+
+LoopCloser::Attempt LoopCloser::attempt_loop(KeyFrame* kf, KeyFrame* candidate, LoopEvent& event) {
+  std::unique_ptr<detail::LoopSnapshot> snapshot;
+  {
+    std::lock_guard<std::mutex> map_lock(map_.mutex());
     const auto t0 = std::chrono::steady_clock::now();
-    KeyFrame* candidate = map_.all_keyframes().at(id).get();
-    candidate->pin();
-    const detail::LoopMatch match = detail::verify_loop(*kf, *candidate);
-    LoopEvent event{kf->frame_id, kf->id, candidate->id, match.bow_matches, match.ransac_inliers, match.inliers,
-                    match.accepted, 0};
+    snapshot = std::make_unique<detail::LoopSnapshot>(map_, *kf, *candidate);
+    event.snapshot_ms = ms_since(t0);
+  }
+  detail::LoopMatch match = snapshot->verify();  // unlocked: tracking and local mapping go on
+  event.frame = kf->frame_id;
+  event.keyframe = kf->id;
+  event.loop_keyframe = candidate->id;
+  event.bow_matches = match.bow_matches;
+  event.ransac_inliers = match.ransac_inliers;
+  event.inliers = match.inliers;
+  event.accepted = match.accepted;
+  {
+    std::lock_guard<std::mutex> map_lock(map_.mutex());
+    if (map_.epoch() != snapshot->epoch()) return Attempt::Stale;
     event.jump_m = (match.T_cw.centre() - kf->T_cw.centre()).norm();
     if (match.accepted && !detail::plausible_correction(map_, *kf, *candidate, match.T_cw)) {
       event.accepted = false;
       event.implausible = true;
     }
-    if (event.accepted) {
-      map_lock.unlock();
-      close(kf, candidate, match.matches, match.T_cw, event);
-      map_lock.lock();
-    }
-    candidate->unpin();
-    event.ms = ms_since(t0);
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      stats_.events.push_back(event);
-      stats_.accepted += event.accepted ? 1 : 0;
-    }
-    if (event.accepted) break;
   }
+  if (!event.accepted) return Attempt::Done;
+  return close(kf, candidate, std::move(match.matches), match.T_cw, snapshot->epoch(), event);
 }
 
-void LoopCloser::close(KeyFrame* kf, KeyFrame* loop, std::vector<MapPoint*> matches, const Rigid3& T_cw,
-                       LoopEvent& event) {
+LoopCloser::Attempt LoopCloser::close(KeyFrame* kf, KeyFrame* loop, std::vector<MapPoint*> matches, const Rigid3& T_cw,
+                                      std::uint64_t epoch, LoopEvent& event) {
   stop_global_ba();
   mapper_.request_stop();
   mapper_.wait_until_stopped();
+  Attempt outcome = Attempt::Done;
   {
     std::lock_guard<std::mutex> lock(map_.mutex());
-    if (kf->bad || loop->bad) {
+    if (map_.epoch() != epoch) {
+      outcome = Attempt::Stale;  // moved as a whole while local mapping finished its keyframe
+    } else if (kf->bad || loop->bad) {
       event.accepted = false;  // culled while local mapping finished its keyframe
     } else {
       detail::LoopMatch match;
@@ -174,16 +211,22 @@ void LoopCloser::close(KeyFrame* kf, KeyFrame* loop, std::vector<MapPoint*> matc
       match.inliers = event.inliers;
       const Rigid3 before = kf->T_cw;
       const bool four_dof = inertial_ && tracker_.imu_initialized();
+      const auto t0 = std::chrono::steady_clock::now();
       const detail::LoopCorrection correction = detail::correct_loop(map_, *kf, match, four_dof);
+      const auto t1 = std::chrono::steady_clock::now();
+      event.correction_ms = ms_since(t0);
+      event.fuse_ms = correction.fuse_ms;
       detail::optimize_essential_graph(map_, correction.graph);
       tracker_.on_map_corrected(kf->T_cw.inverse() * before);
+      event.essential_graph_ms = ms_since(t1);
       consistency_.reset();
       last_loop_kf_ = kf->id;
       any_loop_ = true;
     }
   }
   mapper_.release();
-  if (event.accepted) start_global_ba(loop->id);
+  if (outcome == Attempt::Done && event.accepted) start_global_ba(loop->id);
+  return outcome;
 }
 
 void LoopCloser::stop_global_ba() {

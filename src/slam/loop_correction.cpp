@@ -1,5 +1,6 @@
 #include "loop_correction.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -88,7 +89,9 @@ LoopCorrection correct_loop(Map& map, KeyFrame& current, const LoopMatch& match,
   for (const KeyFrame* kf : loop_group)
     for (MapPoint* p : kf->points)
       if (p && !p->bad && seen.insert(p).second) loop_points.push_back(p);
+  const auto fuse_start = std::chrono::steady_clock::now();
   for (KeyFrame* kf : group) out.fused += fuse(*kf, loop_points, kFuseWindow);
+  out.fuse_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - fuse_start).count();
 
   // New links: those the fusion created, to keyframes outside the group.
   for (KeyFrame* kf : group) {

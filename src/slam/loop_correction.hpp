@@ -12,6 +12,7 @@ struct LoopCorrection {
   EssentialGraphInput graph;  // what the essential-graph optimization needs
   Rigid3 T_new_old;           // the group's move: corrected world <- old world
   int fused = 0;              // duplicates replaced by the loop side's points
+  double fuse_ms = 0;         // wall time of fusing the loop side's points into the group
 };
 
 // `four_dof`: stereo-inertial with the IMU initialized; the move keeps gravity (yaw and translation

@@ -43,7 +43,19 @@ void drop_outliers(Frame& frame) {
 
 }  // namespace
 
+std::vector<KeyFrame*> verification_group(KeyFrame& candidate) {
+  std::vector<KeyFrame*> group{&candidate};
+  for (KeyFrame* kf : candidate.covisibles())
+    if (!kf->bad) group.push_back(kf);
+  return group;
+}
+
 LoopMatch verify_loop(const KeyFrame& current, KeyFrame& candidate, const LoopVerificationParams& params) {
+  return verify_loop(current, candidate, verification_group(candidate), params);
+}
+
+LoopMatch verify_loop(const KeyFrame& current, KeyFrame& candidate, const std::vector<KeyFrame*>& group,
+                      const LoopVerificationParams& params) {
   LoopMatch match;
   match.loop = &candidate;
   // The current keyframe as a frame, to reuse the relocalizer's matching and pose optimization.
@@ -103,9 +115,6 @@ LoopMatch verify_loop(const KeyFrame& current, KeyFrame& candidate, const LoopVe
 
   // Guided matching: the points of the candidate and its covisible keyframes, projected with
   // the refined pose; then the pose once more over all matches.
-  std::vector<KeyFrame*> group{&candidate};
-  for (KeyFrame* kf : candidate.covisibles())
-    if (!kf->bad) group.push_back(kf);
   for (const KeyFrame* kf : group)
     search_by_projection(frame, *kf, matched_points(frame), params.projection_window, params.projection_max_distance);
   match.inliers = optimize_pose(frame);

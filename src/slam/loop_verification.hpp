@@ -2,7 +2,7 @@
 // Geometric verification of a loop candidate (ORB-SLAM's LoopClosing::ComputeSim3 with the scale
 // fixed, as for stereo): matches by vocabulary node, Horn's SE(3) in RANSAC on the matched points,
 // then the candidate's covisible group's points matched by projection and the pose refined.
-// Private to src/slam; use under the map's mutex.
+// Private to src/slam; use under the map's mutex (or on a LoopSnapshot's copies).
 #include <cstdint>
 #include <vector>
 
@@ -34,6 +34,12 @@ struct LoopMatch {
 
 // Verifies `candidate` as a loop of `current`. `current` must have its bag of words.
 LoopMatch verify_loop(const KeyFrame& current, KeyFrame& candidate, const LoopVerificationParams& params = {});
+// The same with the keyframes whose points the guided matching projects given: `group` is the
+// candidate and its covisible keyframes that are not culled, in covisibility order.
+LoopMatch verify_loop(const KeyFrame& current, KeyFrame& candidate, const std::vector<KeyFrame*>& group,
+                      const LoopVerificationParams& params = {});
+// The candidate and its covisible keyframes that are not culled, in covisibility order.
+std::vector<KeyFrame*> verification_group(KeyFrame& candidate);
 
 // The distance the camera travelled from keyframe `from` to keyframe `to` (ids, from < to): the
 // sum of the centre steps between the map's active keyframes in id order.

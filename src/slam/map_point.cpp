@@ -30,8 +30,8 @@ void MapPoint::erase_observation(KeyFrame* kf) {
 
 bool MapPoint::is_in(const KeyFrame* kf) const { return obs_.count(const_cast<KeyFrame*>(kf)) != 0; }
 
-int MapPoint::index_in(KeyFrame* kf) const {
-  const auto it = obs_.find(kf);
+int MapPoint::index_in(const KeyFrame* kf) const {
+  const auto it = obs_.find(const_cast<KeyFrame*>(kf));
   return it == obs_.end() ? -1 : it->second;
 }
 

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "loop_correction.hpp"
+#include "loop_snapshot.hpp"
 #include "loop_verification.hpp"
 #include "orbgpu/place/vocabulary.hpp"
 #include "orbgpu/slam/map.hpp"
@@ -191,6 +192,54 @@ TEST(LoopVerification, RejectsACorrectionLargerThanTheTravelledDistanceAllows) {
   EXPECT_FALSE(detail::plausible_correction(s.map, current, *s.old_kfs[0], match.T_cw, {jump - 1e-6, 0.0}));
   EXPECT_TRUE(detail::plausible_correction(s.map, current, *s.old_kfs[0], match.T_cw, {0.0, (jump + 1e-6) / travelled}));
   EXPECT_FALSE(detail::plausible_correction(s.map, current, *s.old_kfs[0], match.T_cw, {0.0, (jump - 1e-6) / travelled}));
+}
+
+void expect_same_verification(const detail::LoopMatch& a, const detail::LoopMatch& b) {
+  EXPECT_EQ(a.accepted, b.accepted);
+  EXPECT_EQ(a.loop, b.loop);
+  EXPECT_EQ(a.bow_matches, b.bow_matches);
+  EXPECT_EQ(a.ransac_inliers, b.ransac_inliers);
+  EXPECT_EQ(a.inliers, b.inliers);
+  EXPECT_EQ(a.T_cw.R, b.T_cw.R);  // bit for bit: the same arithmetic on the same numbers
+  EXPECT_EQ(a.T_cw.t, b.T_cw.t);
+  EXPECT_EQ(a.matches, b.matches);  // the map's own points
+}
+
+// The loop closer verifies on a copy taken under the map's mutex: it must give what the
+// verification on the map itself gives, and stay that after the map changes.
+TEST(LoopSnapshot, VerifiesAsTheMapItselfAndIsACopy) {
+  for (const bool scrambled : {false, true}) {
+    SCOPED_TRACE(scrambled ? "look-alike" : "revisit");
+    LoopScene s;
+    build(s, scrambled ? 11 : 10, scrambled);
+    KeyFrame& current = *s.current_kfs[0];
+    KeyFrame& candidate = *s.old_kfs[0];
+    const detail::LoopMatch on_map = detail::verify_loop(current, candidate);
+    ASSERT_EQ(on_map.accepted, !scrambled);
+    ASSERT_GE(on_map.bow_matches, 20);
+    detail::LoopSnapshot snapshot(s.map, current, candidate);
+    EXPECT_EQ(snapshot.epoch(), s.map.epoch());
+    expect_same_verification(snapshot.verify(), on_map);
+
+    // The map moves on (local BA, culling) while the copy is verified: the copy does not see it.
+    for (MapPoint* p : s.old_points) p->position += Eigen::Vector3d(0.3, 0, 0);
+    for (std::size_t i = 0; i < s.old_points.size(); i += 3) s.old_points[i]->bad = true;
+    s.old_kfs[1]->T_cw.t.x() += 0.5;
+    expect_same_verification(snapshot.verify(), on_map);
+    const detail::LoopMatch moved = detail::verify_loop(current, candidate);
+    EXPECT_NE(moved.bow_matches, on_map.bow_matches) << "the change must matter to the verification on the map";
+  }
+}
+
+TEST(LoopSnapshot, IsStaleOnceTheMapIsCorrected) {
+  LoopScene s;
+  build(s, 12, false);
+  KeyFrame& current = *s.current_kfs[0];
+  detail::LoopSnapshot snapshot(s.map, current, *s.old_kfs[0]);
+  const detail::LoopMatch match = snapshot.verify();
+  ASSERT_TRUE(match.accepted);
+  detail::correct_loop(s.map, current, match, false);
+  EXPECT_NE(snapshot.epoch(), s.map.epoch());
 }
 
 }  // namespace

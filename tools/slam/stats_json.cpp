@@ -70,7 +70,9 @@ void write_stats_json(const std::filesystem::path& file, const SlamOptions& opti
   for (const slam::LoopEvent& e : summary.loops.events)
     loops.push_back({{"frame", e.frame}, {"keyframe", e.keyframe}, {"loop_keyframe", e.loop_keyframe},
                      {"bow_matches", e.bow_matches}, {"ransac_inliers", e.ransac_inliers}, {"inliers", e.inliers},
-                     {"jump_m", e.jump_m}, {"implausible", e.implausible}, {"accepted", e.accepted}, {"ms", e.ms}});
+                     {"jump_m", e.jump_m}, {"implausible", e.implausible}, {"accepted", e.accepted}, {"ms", e.ms},
+                     {"snapshot_ms", e.snapshot_ms}, {"correction_ms", e.correction_ms}, {"fuse_ms", e.fuse_ms},
+                     {"essential_graph_ms", e.essential_graph_ms}});
   auto& s = j["summary"];
   s["mode"] = summary.mode;
   s["frames"] = summary.frames.size();

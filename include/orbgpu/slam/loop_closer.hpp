@@ -7,6 +7,13 @@
 // current group moved onto the loop and its duplicates fused, the loop edge added, the essential
 // graph optimized, then a global bundle adjustment (aborted and restarted by a newer loop).
 //
+// Detection holds the map's mutex only for the database query; each candidate is verified on a
+// copy of what it reads (detail::LoopSnapshot) without the mutex, so tracking does not wait for
+// it, and the result is applied only if the map's epoch is still the one of the copy (else the
+// verification is redone on a new copy, at most kMaxAttempts times in all). Changes by local
+// mapping that keep the epoch (local BA, culling, fusion) may happen meanwhile, as in ORB-SLAM3,
+// whose loop detection runs beside local mapping.
+//
 // Threaded, the closer takes keyframes from its own queue in its own thread and the global BA
 // runs in another; sequential, run_queued() does all of it in the caller's thread, so the result
 // depends only on the input.
@@ -42,6 +49,11 @@ struct LoopEvent {
   double jump_m = 0;
   bool implausible = false;
   double ms = 0;                    // wall clock of the verification (and correction when accepted)
+  // How long the map's mutex (which tracking needs) was held: to copy what the verification
+  // reads (the verification itself runs on the copy), and, for an accepted loop, to move the
+  // current group and fuse its points (fuse_ms of it the fusion), and to optimize the essential
+  // graph.
+  double snapshot_ms = 0, correction_ms = 0, fuse_ms = 0, essential_graph_ms = 0;
 };
 
 struct LoopClosingStats {
@@ -50,6 +62,9 @@ struct LoopClosingStats {
   int detected = 0;    // candidates that passed the consistency check (verified)
   int accepted = 0;    // loops closed
   int global_ba_runs = 0, global_ba_aborted = 0, global_ba_applied = 0;
+  // Verifications run again because the map moved as a whole (a loop correction, a global BA,
+  // the IMU initialization) while they ran on their copy.
+  int verifications_redone = 0;
   std::vector<LoopEvent> events;
 };
 
@@ -80,9 +95,17 @@ class LoopCloser {
   LoopClosingStats stats() const;
 
  private:
+  // Stale: the map's epoch changed since the verification's copy; nothing was applied.
+  enum class Attempt { Done, Stale };
+  static constexpr int kMaxAttempts = 3;
+
   void run();
   void process(KeyFrame* kf);
-  void close(KeyFrame* kf, KeyFrame* loop, std::vector<MapPoint*> matches, const Rigid3& T_cw, LoopEvent& event);
+  // Verifies a (pinned) candidate and closes the loop when accepted; records the event.
+  bool verify_and_close(KeyFrame* kf, KeyFrame* candidate);
+  Attempt attempt_loop(KeyFrame* kf, KeyFrame* candidate, LoopEvent& event);
+  Attempt close(KeyFrame* kf, KeyFrame* loop, std::vector<MapPoint*> matches, const Rigid3& T_cw, std::uint64_t epoch,
+                LoopEvent& event);
   void start_global_ba(std::uint64_t loop_kf_id);
   void global_ba(std::uint64_t loop_kf_id);
   void stop_global_ba();

@@ -44,7 +44,7 @@ class MapPoint {
   // Removes the observation; a point left with at most two is marked bad.
   void erase_observation(KeyFrame* kf);
   bool is_in(const KeyFrame* kf) const;
-  int index_in(KeyFrame* kf) const;
+  int index_in(const KeyFrame* kf) const;
   // Marks bad and detaches from every keyframe.
   void set_bad();
   // Moves all observations to `other` and marks this one bad.
