@@ -35,6 +35,14 @@ void InertialMapping::reset() {
   mapper_.set_inertial_ba(false, config_.inertial_window);
 }
 
+void InertialMapping::restore(std::int64_t initialized_at_ns, int refinements) {
+  initialized_ = true;
+  initialized_at_ns_ = initialized_at_ns;
+  refinements_ = refinements;
+  mapper_.set_inertial_ba(true, config_.inertial_window);
+  record(initialized_at_ns, "restored", "the loaded map's IMU initialization (" + std::to_string(refinements) + " refinements)");
+}
+
 std::vector<InertialEvent> InertialMapping::events() const {
   std::lock_guard<std::mutex> lock(events_mutex_);
   return events_;

@@ -25,6 +25,11 @@ class InertialMapping {
   void on_keyframe(KeyFrame* kf);
   // Forgets the initialization (the map was reset).
   void reset();
+  // Map reuse: the loaded map's IMU was initialized at `initialized_at_ns` (keyframe time) and
+  // refined `refinements` times; inertial local BA goes on from there.
+  void restore(std::int64_t initialized_at_ns, int refinements);
+  int refinements() const { return refinements_; }
+  std::int64_t initialized_at_ns() const { return initialized_at_ns_; }
   std::vector<InertialEvent> events() const;
 
  private:

@@ -29,7 +29,8 @@ constexpr int kDescriptorBytes = 32;
 constexpr std::uint32_t kRigTag = 0x20474952;        // "RIG "
 constexpr std::uint32_t kKeyframesTag = 0x4d52464b;  // "KFRM"
 constexpr std::uint32_t kPointsTag = 0x5354504d;     // "MPTS"
-constexpr std::uint32_t kSections = 3;
+constexpr std::uint32_t kInertialTag = 0x20554d49;   // "IMU " (version 2, stereo-inertial maps)
+constexpr std::uint32_t kSections = 3;               // and the inertial one where a run has it
 // Smallest encodings, which bound the counts a reader accepts.
 constexpr std::size_t kKeypointBytes = 7 * 4 + kDescriptorBytes + 4 + 4 + 8;
 constexpr std::size_t kKeyframeMinBytes = 8 + 8 + 8 + 12 * 8 + 1 + 8 + 4 + 1 + 21 * 8 + 4;
@@ -137,6 +138,14 @@ void put_point(ByteWriter& w, const MapPoint& p, const std::vector<std::uint64_t
     w.u64(id);
     w.u32(static_cast<std::uint32_t>(index));
   }
+}
+
+void put_inertial(ByteWriter& w, const InertialMapState& s) {
+  w.u8(s.imu_initialized ? 1 : 0);
+  w.u32(static_cast<std::uint32_t>(s.refinements));
+  w.i64(s.initialized_at_ns);
+  put_vector(w, s.bias.gyro);
+  put_vector(w, s.bias.accel);
 }
 
 void put_section(ByteWriter& payload, std::uint32_t tag, const ByteWriter& contents) {
@@ -292,6 +301,19 @@ StoredPoint get_point(ByteReader& r, std::uint64_t expected_id, std::size_t keyf
   return p;
 }
 
+InertialMapState get_inertial(ByteReader& r) {
+  InertialMapState s;
+  s.imu_initialized = r.flag();
+  const std::uint32_t refinements = r.u32();
+  if (refinements > 2) r.fail("the inertial state has " + std::to_string(refinements) + " refinements (at most 2)");
+  s.refinements = static_cast<int>(refinements);
+  s.initialized_at_ns = r.i64();
+  s.bias.gyro = get_vector(r);
+  s.bias.accel = get_vector(r);
+  if (!s.bias.gyro.allFinite() || !s.bias.accel.allFinite()) r.fail("the inertial state's bias is not finite");
+  return s;
+}
+
 // The contents of the next section, which must be `tag`.
 ByteReader section(ByteReader& r, std::uint32_t tag, const char* name) {
   const std::uint32_t found = r.u32();
@@ -317,8 +339,9 @@ std::vector<unsigned char> read_file(const std::filesystem::path& file) {
   return bytes;
 }
 
-// Fills `map` (empty) from the decoded payload.
-MapFileSummary build(ByteReader& payload, const std::shared_ptr<const FrameContext>& ctx, Map& map) {
+// Fills `map` (empty) from the decoded payload of `sections` sections.
+MapFileSummary build(ByteReader& payload, std::uint32_t sections, const std::shared_ptr<const FrameContext>& ctx,
+                     Map& map) {
   ByteReader rig = section(payload, kRigTag, "camera");
   check_rig(rig, *ctx);
   expect_end(rig, "camera");
@@ -346,6 +369,12 @@ MapFileSummary build(ByteReader& payload, const std::shared_ptr<const FrameConte
   stored_points.reserve(n_pt);
   for (std::size_t i = 0; i < n_pt; ++i) stored_points.push_back(get_point(pts, i, n_kf));
   expect_end(pts, "map point");
+  std::optional<InertialMapState> inertial;
+  if (sections > kSections) {
+    ByteReader imu = section(payload, kInertialTag, "inertial");
+    inertial = get_inertial(imu);
+    expect_end(imu, "inertial");
+  }
   if (payload.remaining() != 0) payload.fail("unknown data after the last section");
 
   // Every link both ways: a keyframe's point observes it at that keypoint, and back.
@@ -412,7 +441,7 @@ MapFileSummary build(ByteReader& payload, const std::shared_ptr<const FrameConte
       keyframes[k]->loop_edges.insert(keyframes[other]);
       keyframes[other]->loop_edges.insert(keyframes[k]);
     }
-  return {n_kf, n_pt, 0};
+  return {n_kf, n_pt, 0, inertial};
 }
 
 }  // namespace
@@ -420,7 +449,13 @@ MapFileSummary build(ByteReader& payload, const std::shared_ptr<const FrameConte
 MapFileError::MapFileError(const std::filesystem::path& file, const std::string& reason)
     : std::runtime_error("map file " + file.string() + ": " + reason), file_(file) {}
 
-MapFileSummary save_map(const Map& map, const FrameContext& context, const std::filesystem::path& file) {
+MapFileSummary save_map(const Map& map, const FrameContext& context, const std::filesystem::path& file,
+                        const std::optional<InertialMapState>& inertial) {
+  if (inertial && (!inertial->bias.gyro.allFinite() || !inertial->bias.accel.allFinite()))
+    throw std::invalid_argument("save_map: the inertial state's bias is not finite");
+  if (inertial && (inertial->refinements < 0 || inertial->refinements > 2))
+    throw std::invalid_argument("save_map: the inertial state has " + std::to_string(inertial->refinements) +
+                                " refinements (0-2)");
   std::vector<const KeyFrame*> kfs;
   std::vector<std::uint64_t> kf_ids, point_ids;
   for (const KeyFrame* kf : map.keyframes())
@@ -455,11 +490,16 @@ MapFileSummary save_map(const Map& map, const FrameContext& context, const std::
   put_section(payload, kRigTag, rig);
   put_section(payload, kKeyframesTag, keyframes);
   put_section(payload, kPointsTag, map_points);
+  if (inertial) {
+    ByteWriter imu;
+    put_inertial(imu, *inertial);
+    put_section(payload, kInertialTag, imu);
+  }
 
   ByteWriter header;
   header.raw(kMagic, sizeof kMagic);
   header.u32(kMapFormatVersion);
-  header.u32(kSections);
+  header.u32(inertial ? kSections + 1 : kSections);
   header.u64(payload.bytes().size());
   header.u64(detail::fnv1a64(payload.bytes().data(), payload.bytes().size()));
 
@@ -485,7 +525,8 @@ MapFileSummary save_map(const Map& map, const FrameContext& context, const std::
     std::filesystem::remove(partial, ignored);
     throw MapFileError(file, "cannot be replaced: " + ec.message());
   }
-  return {kfs.size(), points.size(), static_cast<std::uintmax_t>(header.bytes().size() + payload.bytes().size())};
+  return {kfs.size(), points.size(), static_cast<std::uintmax_t>(header.bytes().size() + payload.bytes().size()),
+          inertial};
 }
 
 MapFileSummary load_map(const std::filesystem::path& file, std::shared_ptr<const FrameContext> context, Map& map) {
@@ -506,9 +547,11 @@ MapFileSummary load_map(const std::filesystem::path& file, std::shared_ptr<const
                                  std::to_string(kMapFormatVersion) + "): update orbgpu");
   if (version == 0) throw MapFileError(file, "has format version 0, which does not exist");
   const std::uint32_t sections = header.u32();
-  if (sections != kSections)
+  const std::uint32_t most = version >= 2 ? kSections + 1 : kSections;
+  if (sections < kSections || sections > most)
     throw MapFileError(file, "announces " + std::to_string(sections) + " sections, version " + std::to_string(version) +
-                                 " has " + std::to_string(kSections));
+                                 " has " + (most > kSections ? std::to_string(kSections) + " or " : std::string()) +
+                                 std::to_string(most));
   const std::uint64_t length = header.u64();
   const std::uint64_t checksum = header.u64();
   const std::size_t available = bytes.size() - kHeaderBytes;
@@ -521,7 +564,7 @@ MapFileSummary load_map(const std::filesystem::path& file, std::shared_ptr<const
     throw MapFileError(file, "is corrupt: the payload's checksum does not match the header's");
   ByteReader payload(bytes.data() + kHeaderBytes, available, kHeaderBytes);
   try {
-    MapFileSummary s = build(payload, context, map);
+    MapFileSummary s = build(payload, sections, context, map);
     s.bytes = bytes.size();
     return s;
   } catch (const DecodeError& e) {

@@ -104,10 +104,15 @@ void SlamSystem::flush() {
 MapFileSummary SlamSystem::load_map(const std::filesystem::path& file, bool localize) {
   if (next_frame_id_ > 0) throw std::logic_error("a map is loaded before the first frame");
   if (!relocalizer_) throw std::invalid_argument("loading a map needs a vocabulary (FrameContext::vocabulary) to relocalize in it");
-  if (config_.inertial) throw std::invalid_argument("loading a map is supported in stereo mode only");
   std::lock_guard<std::mutex> lock(map_.mutex());
   const MapFileSummary loaded = slam::load_map(file, context_, map_);
   for (KeyFrame* kf : map_.keyframes()) relocalizer_->add(*kf);
+  // A map without an initialized IMU (a stereo map, a version-1 file) starts the inertial
+  // initialization anew, as ORB-SLAM3 does for a map that is not IMU-initialized.
+  if (inertial_ && loaded.inertial && loaded.inertial->imu_initialized) {
+    tracker_.restore_imu_initialization(loaded.inertial->bias);
+    inertial_->restore(loaded.inertial->initialized_at_ns, loaded.inertial->refinements);
+  }
   loaded_keyframes_ = map_.all_keyframes().size();
   tracker_.start_in_loaded_map(localize);
   return loaded;
@@ -128,7 +133,12 @@ std::size_t SlamSystem::active_points() {
 MapFileSummary SlamSystem::save_map(const std::filesystem::path& file) {
   flush();
   std::lock_guard<std::mutex> lock(map_.mutex());
-  return slam::save_map(map_, *context_, file);
+  std::optional<InertialMapState> state;
+  if (inertial_ && tracker_.imu_initialized())
+    state = InertialMapState{true, inertial_->refinements(), inertial_->initialized_at_ns(), tracker_.bias_estimate()};
+  else if (inertial_)
+    state = InertialMapState{};
+  return slam::save_map(map_, *context_, file, state);
 }
 
 FrameReport SlamSystem::process(std::int64_t timestamp_ns, StereoFeatures features, const ImuMeasurements& imu) {

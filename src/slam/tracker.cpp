@@ -177,6 +177,12 @@ void Tracker::on_world_changed(const Rigid3& T_new_old, const ImuBias& bias, con
   imu_initialized_ = true;
 }
 
+void Tracker::restore_imu_initialization(const ImuBias& bias) {
+  bias_ = bias;
+  prior_ = std::make_unique<ImuMotionPrior>();
+  imu_initialized_ = true;
+}
+
 void Tracker::on_map_corrected(const Rigid3& T_new_old) {
   const Rigid3 T_old_new = T_new_old.inverse();
   last_.T_cw = last_.T_cw * T_old_new;

@@ -3,6 +3,7 @@
 // errors that leave the map empty; a failed save keeps the file it would have replaced.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -92,6 +93,25 @@ void fix_checksum(Bytes& b) {
   for (int i = 0; i < 8; ++i) b[24 + static_cast<std::size_t>(i)] = static_cast<unsigned char>(h >> (8 * i));
 }
 
+// A stereo-inertial run's state, saved with the scene (the corruption tests then reach it too).
+InertialMapState inertial_state() {
+  InertialMapState s;
+  s.imu_initialized = true;
+  s.refinements = 1;
+  s.initialized_at_ns = 1003;
+  s.bias.gyro = {0.001, -0.002, 0.003};
+  s.bias.accel = {-0.04, 0.05, 0.06};
+  return s;
+}
+
+void expect_same_state(const InertialMapState& a, const InertialMapState& b) {
+  EXPECT_EQ(a.imu_initialized, b.imu_initialized);
+  EXPECT_EQ(a.refinements, b.refinements);
+  EXPECT_EQ(a.initialized_at_ns, b.initialized_at_ns);
+  EXPECT_EQ(a.bias.gyro, b.bias.gyro);
+  EXPECT_EQ(a.bias.accel, b.bias.accel);
+}
+
 class MapFile : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -100,7 +120,7 @@ class MapFile : public ::testing::Test {
     fs::create_directories(dir_);
     build(scene_, 7);
     file_ = dir_ / "scene.map";
-    save_map(scene_.map, *scene_.ctx, file_);
+    save_map(scene_.map, *scene_.ctx, file_, inertial_state());
     bytes_ = read_bytes(file_);
   }
   void TearDown() override {
@@ -138,8 +158,10 @@ TEST_F(MapFile, RoundTripIsByteIdenticalAndKeepsTheMap) {
   EXPECT_EQ(s.keyframes, scene_.map.keyframe_count());
   EXPECT_EQ(s.points, scene_.map.point_count());
   EXPECT_EQ(s.bytes, bytes_.size());
+  ASSERT_TRUE(s.inertial.has_value());
+  expect_same_state(*s.inertial, inertial_state());
   const fs::path again = dir_ / "again.map";
-  save_map(loaded, *scene_.ctx, again);
+  save_map(loaded, *scene_.ctx, again, s.inertial);
   EXPECT_EQ(read_bytes(again), bytes_);
 
   ASSERT_EQ(loaded.keyframe_count(), scene_.map.keyframe_count());
@@ -227,6 +249,7 @@ TEST_F(MapFile, MissingAndEmptyFiles) {
 TEST_F(MapFile, TruncatedAtAnyOffsetIsAnError) {
   std::vector<std::size_t> cuts;
   for (std::size_t n = 1; n < 64; ++n) cuts.push_back(n);
+  for (std::size_t n = bytes_.size() - 80; n < bytes_.size(); ++n) cuts.push_back(n);  // the inertial section
   for (std::size_t n = 64; n < bytes_.size(); n += bytes_.size() / 97) cuts.push_back(n);
   cuts.push_back(bytes_.size() - 1);
   for (const std::size_t n : cuts) {
@@ -237,7 +260,10 @@ TEST_F(MapFile, TruncatedAtAnyOffsetIsAnError) {
 }
 
 TEST_F(MapFile, AFlippedByteAnywhereIsAnError) {
-  for (std::size_t i = 0; i < bytes_.size(); i += (i < 64 ? 1 : bytes_.size() / 211)) {
+  std::vector<std::size_t> at;
+  for (std::size_t i = 0; i < bytes_.size(); i += (i < 64 ? 1 : bytes_.size() / 211)) at.push_back(i);
+  for (std::size_t i = bytes_.size() - 80; i < bytes_.size(); ++i) at.push_back(i);  // the inertial section
+  for (const std::size_t i : at) {
     Bytes b = bytes_;
     b[i] ^= 0x10;
     EXPECT_FALSE(load_error(b).empty()) << "byte " << i;
@@ -263,6 +289,61 @@ TEST_F(MapFile, GarbageWithAValidChecksumIsRefusedOrLoadsBounded) {
   }
   EXPECT_GT(refused, 0);
   EXPECT_GT(tried, 500);
+}
+
+// The inertial section (the last 73 bytes: tag, length, flag, refinements, time, two biases) with
+// a valid checksum: what cannot be a run's state is refused by name.
+TEST_F(MapFile, ABadInertialStateIsRefused) {
+  const std::size_t state = bytes_.size() - (1 + 4 + 8 + 6 * 8);
+  Bytes b = bytes_;
+  b[state] = 2;  // the flag
+  fix_checksum(b);
+  EXPECT_NE(load_error(b).find("a flag is 2"), std::string::npos) << load_error(b);
+  b = bytes_;
+  b[state + 1] = 3;  // refinements
+  fix_checksum(b);
+  EXPECT_NE(load_error(b).find("3 refinements"), std::string::npos) << load_error(b);
+  b = bytes_;
+  for (std::size_t i = 0; i < 8; ++i) b[state + 13 + i] = 0xFF;  // the gyro bias' x: a NaN
+  fix_checksum(b);
+  EXPECT_NE(load_error(b).find("bias is not finite"), std::string::npos) << load_error(b);
+  b = bytes_;
+  b[state - 12] ^= 0x01;  // the section's tag
+  fix_checksum(b);
+  EXPECT_NE(load_error(b).find("inertial section"), std::string::npos) << load_error(b);
+
+  InertialMapState bad = inertial_state();
+  bad.refinements = 3;
+  EXPECT_THROW(save_map(scene_.map, *scene_.ctx, dir_ / "bad-state.map", bad), std::invalid_argument);
+  bad = inertial_state();
+  bad.bias.accel.y() = std::nan("");
+  EXPECT_THROW(save_map(scene_.map, *scene_.ctx, dir_ / "bad-state.map", bad), std::invalid_argument);
+  EXPECT_FALSE(fs::exists(dir_ / "bad-state.map"));
+}
+
+// A stereo run's map has no inertial section; version-1 files (which never had one) still load.
+TEST_F(MapFile, StereoMapsAndVersionOneFilesLoadWithoutAnInertialState) {
+  const fs::path stereo = dir_ / "stereo.map";
+  save_map(scene_.map, *scene_.ctx, stereo);
+  Bytes b = read_bytes(stereo);
+  ASSERT_EQ(b[8], 2);
+  EXPECT_EQ(b[12], 3) << "three sections";
+  EXPECT_EQ(b.size() + 12 + 1 + 4 + 8 + 6 * 8, bytes_.size());
+  Map loaded;
+  EXPECT_FALSE(load_map(stereo, scene_.ctx, loaded).inertial.has_value());
+  EXPECT_EQ(loaded.keyframe_count(), scene_.map.keyframe_count());
+
+  b[8] = 1;  // the same payload is version 1's layout
+  const fs::path v1 = dir_ / "v1.map";
+  write_bytes(v1, b);
+  Map old;
+  const MapFileSummary s = load_map(v1, scene_.ctx, old);
+  EXPECT_FALSE(s.inertial.has_value());
+  EXPECT_EQ(s.keyframes, scene_.map.keyframe_count());
+  EXPECT_EQ(s.points, scene_.map.point_count());
+  Bytes four = bytes_;
+  four[8] = 1;  // version 1 with the inertial section: a version 1 has three sections only
+  EXPECT_NE(load_error(four).find("announces 4 sections, version 1 has 3"), std::string::npos) << load_error(four);
 }
 
 TEST_F(MapFile, ForeignFileIsNotAMap) {

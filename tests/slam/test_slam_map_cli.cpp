@@ -4,6 +4,7 @@
 // map files and another calibration exit with status 2; a failed save keeps the old file.
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -122,6 +123,62 @@ TEST_F(SlamMapCli, LocalizeRelocalizesThenTracksWithoutAddingKeyframes) {
   EXPECT_LT(ate_rmse(seq_b_, root_ / "localize" / "CameraTrajectory.txt"), 0.05);
 }
 
+// Stereo-inertial map reuse: a map saved after the IMU initialization is loaded by a
+// stereo-inertial run, which goes on inertially after relocalizing (the initialization restored,
+// not repeated); the stereo map (no inertial state) loads too and leaves the initialization to
+// be done anew, which localization alone (no keyframes) never does.
+TEST_F(SlamMapCli, StereoInertialMapReuseGoesOnInertially) {
+  const auto inertial = [](const fs::path& sequence, const std::string& name, const std::string& flags) {
+    return run_command(std::string(ORBGPU_SLAM_EXE) + " '" + sequence.string() + "' --out '" + (root_ / name).string() +
+                           "' --quiet --sequential --mode stereo-inertial " + flags,
+                       root_ / (name + ".log"));
+  };
+  const auto kinds = [](const nlohmann::json& stats) {
+    std::vector<std::string> out;
+    for (const auto& e : stats["inertial_events"]) out.push_back(e["kind"].get<std::string>());
+    return out;
+  };
+  const auto has = [](const std::vector<std::string>& v, const std::string& kind) {
+    return std::find(v.begin(), v.end(), kind) != v.end();
+  };
+  const fs::path si_map = root_ / "si.map";
+  CommandResult r = inertial(seq_a_, "si_map", "--save-map '" + si_map.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_TRUE(has(kinds(stats("si_map")), "initialized")) << "the mapping run must initialize the IMU to test its reuse";
+
+  r = inertial(seq_b_, "si_localize", "--load-map '" + si_map.string() + "' --localize");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json s = stats("si_localize");
+  EXPECT_EQ(s["summary"]["mode"], "stereo-inertial");
+  EXPECT_TRUE(has(kinds(s), "restored"));
+  EXPECT_FALSE(has(kinds(s), "initialized"));
+  EXPECT_EQ(s["summary"]["keyframes"], 0);
+  const auto& frames = s["frames"];
+  ASSERT_EQ(frames.size(), static_cast<std::size_t>(kReuseFrames));
+  int relocalized_at = -1;
+  for (int i = 0; i < kReuseFrames && relocalized_at < 0; ++i)
+    if (frames[static_cast<std::size_t>(i)]["relocalized"].get<bool>()) relocalized_at = i;
+  ASSERT_GE(relocalized_at, 0) << r.output;
+  EXPECT_LT(relocalized_at, 5);
+  for (int i = relocalized_at; i < kReuseFrames; ++i) {
+    const auto& f = frames[static_cast<std::size_t>(i)];
+    EXPECT_EQ(f["state"], "ok") << i;
+    EXPECT_TRUE(f["imu_initialized"].get<bool>()) << i;
+    EXPECT_EQ(f["map_keyframes"], s["map"]["loaded_from"]["keyframes"]) << i;
+  }
+
+  r = inertial(seq_b_, "si_stereo_map", "--load-map '" + map_.string() + "' --localize");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json t = stats("si_stereo_map");
+  EXPECT_FALSE(has(kinds(t), "restored"));
+  int tracked = 0;
+  for (const auto& f : t["frames"]) {
+    tracked += f["state"] == "ok" ? 1 : 0;
+    EXPECT_FALSE(f["imu_initialized"].get<bool>());
+  }
+  EXPECT_GT(tracked, kReuseFrames - 5);
+}
+
 TEST_F(SlamMapCli, ExtendAddsKeyframesAndSequentialRunsAreByteIdentical) {
   for (const char* name : {"extend_a", "extend_b"}) {
     const CommandResult r = reuse(name, map_, "--sequential --save-map '" + (root_ / name).string() + ".map'");
@@ -212,12 +269,6 @@ TEST_F(SlamMapCli, AnotherCalibrationExitsWithStatus2) {
 
 TEST_F(SlamMapCli, OptionsThatCannotWorkExitWithStatus2) {
   EXPECT_EQ(slam(seq_b_, "localize_alone", "--localize --max-frames 3").status, 2);
-  const CommandResult inertial = run_command(std::string(ORBGPU_SLAM_EXE) + " '" + seq_b_.string() + "' --out '" +
-                                                 (root_ / "inertial").string() + "' --quiet --mode stereo-inertial --load-map '" +
-                                                 map_.string() + "'",
-                                             root_ / "inertial.log");
-  EXPECT_EQ(inertial.status, 2) << inertial.output;
-  EXPECT_NE(inertial.output.find("stereo mode only"), std::string::npos) << inertial.output;
   const CommandResult nowhere = slam(seq_b_, "nowhere", "--max-frames 3 --save-map '" + (root_ / "no" / "such" / "x.map").string() + "'");
   EXPECT_EQ(nowhere.status, 2) << nowhere.output;
   EXPECT_NE(nowhere.output.find("does not exist"), std::string::npos) << nowhere.output;

@@ -45,7 +45,8 @@ bool parse_slam_options(int argc, char** argv, SlamOptions& options) {
   CLI::Option* load_map =
       app.add_option("--load-map", options.load_map,
                      "Start from the map in FILE (from --save-map, same calibration): the first frames relocalize in "
-                     "it, new keyframes extend it; stereo only (the default mode then)");
+                     "it, new keyframes extend it; stereo mode unless --mode stereo-inertial (which goes on inertially in a map "
+                     "saved after the IMU initialization, and initializes anew in any other)");
   app.add_flag("--localize", options.localize,
                "With --load-map: localization only, no keyframes or map points are added and relocalization never "
                "gives up for a new map")

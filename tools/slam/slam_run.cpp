@@ -59,8 +59,6 @@ RunSummary run_slam(const SlamOptions& options) {
   // A loaded map is tracked in stereo mode (the IMU's state is not part of the map).
   const bool default_inertial = has_imu && options.load_map.empty();
   const std::string mode = options.mode.empty() ? (default_inertial ? "stereo-inertial" : "stereo") : options.mode;
-  if (!options.load_map.empty() && mode == "stereo-inertial")
-    usage_error("--load-map works in stereo mode only (pass --mode stereo)");
   if (!options.save_map.empty()) {
     // Checked now rather than after the run.
     const std::filesystem::path target(options.save_map);

@@ -72,10 +72,13 @@ class SlamSystem {
   // frames in it instead of initializing a new map. `localize` (ORB-SLAM3's localization mode):
   // no keyframes or map points are added, local mapping stays idle and a loss relocalizes in the
   // loaded map however long it takes; otherwise new keyframes extend the loaded map. Needs a
-  // vocabulary and stereo mode (std::invalid_argument, std::logic_error after the first frame);
-  // MapFileError for the file.
+  // vocabulary (std::invalid_argument; std::logic_error after the first frame); MapFileError for
+  // the file. Stereo-inertial: a map saved with its IMU initialized goes on inertially (bias
+  // estimate and refinements restored, the velocity found again after relocalization); any
+  // other map starts the inertial initialization anew. A stereo run ignores a map's IMU state.
   MapFileSummary load_map(const std::filesystem::path& file, bool localize);
-  // flush(), then writes the active map (map_file.hpp's save_map).
+  // flush(), then writes the active map (map_file.hpp's save_map), in stereo-inertial runs with
+  // the inertial state.
   MapFileSummary save_map(const std::filesystem::path& file);
   // Stereo-inertial: what the initialization did and waited for (after flush()).
   std::vector<InertialEvent> inertial_events() const;

@@ -63,6 +63,9 @@ class Tracker {
   const ImuBias& bias_estimate() const { return bias_; }
   bool imu_initialized() const { return imu_initialized_; }
   void on_world_changed(const Rigid3& T_new_old, const ImuBias& bias, const KeyFrame* latest);
+  // Map reuse in a stereo-inertial run: the loaded map's IMU was initialized with this bias
+  // estimate (its world is gravity-aligned); the velocity comes back after relocalization.
+  void restore_imu_initialization(const ImuBias& bias);
   // A loop correction moved the map around the last tracked frame by x_new = T_new_old x_old: the
   // last frame's pose (and navigation state) moves with it (under the map lock).
   void on_map_corrected(const Rigid3& T_new_old);
