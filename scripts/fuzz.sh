@@ -14,12 +14,12 @@ shift || true
 # Runs per harness in ci mode: about 60 s each on the 2-core development VM.
 declare -A ci_runs=([pgm_reader]=200000 [image_loader]=200000 [euroc_csv]=180000 [sensor_yaml]=220000
                     [orbslam3_settings]=200000 [golden_dump]=4000000 [extractor_agreement]=2000
-                    [trajectory_file]=280000 [vocabulary_file]=12000)
+                    [trajectory_file]=280000 [vocabulary_file]=12000 [map_file]=25000)
 build=${ORBGPU_FUZZ_BUILD:-$here/build-fuzz}
 work=${ORBGPU_FUZZ_WORK:-$build/work}
 jobs=${ORBGPU_FUZZ_JOBS:-$(nproc)}
 all=(pgm_reader image_loader euroc_csv sensor_yaml orbslam3_settings golden_dump extractor_agreement
-     trajectory_file vocabulary_file)
+     trajectory_file vocabulary_file map_file)
 harnesses=("$@")
 [ ${#harnesses[@]} -gt 0 ] || harnesses=("${all[@]}")
 

@@ -14,6 +14,11 @@ if(NOT TARGET orbgpu_place)  # the vocabulary readers
 endif()
 add_library(orbgpu_fuzz_support STATIC fuzz_support.cpp)
 target_link_libraries(orbgpu_fuzz_support PUBLIC orbgpu orbgpu_io orbgpu_eval orbgpu_place)
+if(TARGET orbgpu_slam)  # the map-file reader (built where Ceres is, ORBGPU_BUILD_SLAM)
+  list(APPEND ORBGPU_FUZZ_HARNESSES map_file)
+  target_link_libraries(orbgpu_fuzz_support PUBLIC orbgpu_slam)
+  target_compile_definitions(orbgpu_fuzz_support PUBLIC ORBGPU_FUZZ_HAS_SLAM)
+endif()
 target_include_directories(orbgpu_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 set(ORBGPU_FUZZ_SOURCES)

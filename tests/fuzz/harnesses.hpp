@@ -14,5 +14,6 @@ int golden_dump(const std::uint8_t* data, std::size_t size);
 int extractor_agreement(const std::uint8_t* data, std::size_t size);
 int trajectory_file(const std::uint8_t* data, std::size_t size);
 int vocabulary_file(const std::uint8_t* data, std::size_t size);
+int map_file(const std::uint8_t* data, std::size_t size);  // where orbgpu_slam is built
 
 }  // namespace orbgpu::fuzz

@@ -212,6 +212,53 @@ def seeds_vocabulary():
     put("vocabulary_file", "detect_binary", b"\x03" + binary)
 
 
+def map_payload():
+    """A small map in the map file's payload layout (src/slam/map_file.cpp): the rig of the
+    harness, two keyframes of six keypoints, four points seen by both, the second keyframe a
+    child of the first with a loop edge to it."""
+    rng = random.Random(23)
+    none = 2**64 - 1
+    scale, factors = struct.unpack("<f", struct.pack("<f", 1.2))[0], [1.0]
+    for _ in range(7):
+        factors.append(struct.unpack("<f", struct.pack("<f", factors[-1] * scale))[0])
+    rig = struct.pack("<5d", 458.0, 458.0, 367.0, 248.0, 458.0 * 0.11) + struct.pack("<iiI", 752, 480, 8)
+    rig += struct.pack("<8f", *factors)
+    identity = struct.pack("<9d", 1, 0, 0, 0, 1, 0, 0, 0, 1)
+    descriptors = [bytes(rng.randrange(256) for _ in range(32)) for _ in range(6)]
+    keyframes = struct.pack("<I", 2)
+    for k in range(2):
+        keyframes += struct.pack("<QQq", k, 10 * k, 1000000000 + 500000000 * k) + identity
+        keyframes += struct.pack("<3d", -0.1 * k, 0, 0) + struct.pack("<BQ", 1 if k == 0 else 0, none if k == 0 else 0)
+        keyframes += struct.pack("<IQ", 1, 1 - k)  # the loop edge, on both sides
+        keyframes += struct.pack("<B", 0) + identity + struct.pack("<12d", *([0.0] * 12))
+        keyframes += struct.pack("<I", 6)
+        for i in range(6):
+            x, y, depth = 100.0 + 80 * i + 3 * k, 120.0 + 40 * i, 2.0 + 0.25 * i
+            keyframes += struct.pack("<5f2i", x, y, 31.0, 10.0 * i, 0.5, i % 2, -1) + descriptors[i]
+            keyframes += struct.pack("<ffQ", x - 458.0 * 0.11 / depth, depth, i if i < 4 else none)
+    points = struct.pack("<I", 4)
+    for i in range(4):
+        points += struct.pack("<Q3d3d", i, 0.3 * i - 0.5, 0.1 * i, 2.0 + 0.25 * i, 0, 0, 1) + descriptors[i]
+        points += struct.pack("<ddQQiiI", 1.0, 4.0, 0, 0, 2, 2, 2) + struct.pack("<QIQI", 0, i, 1, i)
+    payload = b""
+    for tag, body in ((0x20474952, rig), (0x4d52464b, keyframes), (0x5354504d, points)):
+        payload += struct.pack("<IQ", tag, len(body)) + body
+    return payload
+
+
+def seeds_map():
+    payload = map_payload()
+    h = 0xcbf29ce484222325
+    for c in payload:
+        h = ((h ^ c) * 0x100000001b3) % 2**64
+    whole = b"ORBGPUMP" + struct.pack("<IIQQ", 2, 3, len(payload), h) + payload
+    put("map_file", "file", b"\x00" + whole)
+    put("map_file", "payload", b"\x01" + payload)  # the harness adds the header
+    # The inertial section of a stereo-inertial map (version 2): initialized, one refinement.
+    state = struct.pack("<BIq6d", 1, 1, 1250000000, 0.001, -0.002, 0.003, -0.04, 0.05, 0.06)
+    put("map_file", "payload_inertial", b"\x02" + payload + struct.pack("<IQ", 0x20554d49, len(state)) + state)
+
+
 if __name__ == "__main__":
     seeds_images()
     seeds_csv()
@@ -221,3 +268,4 @@ if __name__ == "__main__":
     seeds_extractor()
     seeds_trajectory()
     seeds_vocabulary()
+    seeds_map()

@@ -10,6 +10,10 @@
 #include <gtest/gtest.h>
 
 #include "harnesses.hpp"
+#ifdef ORBGPU_FUZZ_HAS_SLAM
+#include "fuzz_support.hpp"
+#include "orbgpu/slam/map_file.hpp"
+#endif
 
 namespace orbgpu::fuzz {
 namespace {
@@ -57,8 +61,38 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"golden_dump", golden_dump},
                       Case{"extractor_agreement", extractor_agreement},
                       Case{"trajectory_file", trajectory_file},
-                      Case{"vocabulary_file", vocabulary_file}),
+                      Case{"vocabulary_file", vocabulary_file}
+#ifdef ORBGPU_FUZZ_HAS_SLAM
+                      ,
+                      Case{"map_file", map_file}
+#endif
+                      ),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
+
+#ifdef ORBGPU_FUZZ_HAS_SLAM
+// The map_file seed (make_seeds.py writes the layout by hand) must be a map the reader accepts,
+// or the fuzzer starts from refusals only; save_map writes it back to the same bytes.
+TEST(MapFileSeed, LoadsAndSavesToItsOwnBytes) {
+  const std::vector<std::uint8_t> seed =
+      read_bytes(std::filesystem::path(ORBGPU_FUZZ_CORPUS_DIR) / "map_file" / "seed_file");
+  ASSERT_GT(seed.size(), 1u);
+  ASSERT_EQ(seed[0], 0) << "the whole-file mode";
+  const std::string file_bytes(seed.begin() + 1, seed.end());
+  const std::filesystem::path file = ScratchDir::write("seed.map", file_bytes);
+  slam::FrameContext c;
+  c.camera = slam::StereoCamera{458.0, 458.0, 367.0, 248.0, 458.0 * 0.11, 752, 480};
+  c.scales = ScaleTables::compute(ExtractorConfig{});
+  const auto ctx = std::make_shared<const slam::FrameContext>(c);
+  slam::Map map;
+  const slam::MapFileSummary s = slam::load_map(file, ctx, map);
+  EXPECT_EQ(s.keyframes, 2u);
+  EXPECT_EQ(s.points, 4u);
+  const std::filesystem::path again = ScratchDir::write("seed-again.map", "");
+  slam::save_map(map, c, again);
+  const std::vector<std::uint8_t> saved = read_bytes(again);
+  EXPECT_TRUE(std::equal(saved.begin(), saved.end(), seed.begin() + 1, seed.end()));
+}
+#endif
 
 }  // namespace
 }  // namespace orbgpu::fuzz
