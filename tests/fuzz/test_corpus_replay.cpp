@@ -91,6 +91,22 @@ TEST(MapFileSeed, LoadsAndSavesToItsOwnBytes) {
   slam::save_map(map, c, again);
   const std::vector<std::uint8_t> saved = read_bytes(again);
   EXPECT_TRUE(std::equal(saved.begin(), saved.end(), seed.begin() + 1, seed.end()));
+
+  // The inertial payload seed under the header the harness gives it (4 sections): saved with its
+  // state, it is that seed's payload again.
+  const std::vector<std::uint8_t> inertial =
+      read_bytes(std::filesystem::path(ORBGPU_FUZZ_CORPUS_DIR) / "map_file" / "seed_payload_inertial");
+  ASSERT_GT(inertial.size(), 1u);
+  ASSERT_EQ(inertial[0], 2) << "the mode with the inertial section";
+  slam::save_map(map, c, again, slam::InertialMapState{true, 1, 1250000000, {{0.001, -0.002, 0.003}, {-0.04, 0.05, 0.06}}});
+  const std::vector<std::uint8_t> with_state = read_bytes(again);
+  ASSERT_GT(with_state.size(), 32u);
+  EXPECT_EQ(with_state[12], 4) << "four sections";
+  EXPECT_TRUE(std::equal(with_state.begin() + 32, with_state.end(), inertial.begin() + 1, inertial.end()));
+  slam::Map again_map;
+  const slam::MapFileSummary t = slam::load_map(again, ctx, again_map);
+  ASSERT_TRUE(t.inertial.has_value());
+  EXPECT_EQ(t.inertial->refinements, 1);
 }
 #endif
 
