@@ -7,7 +7,14 @@
 // current group moved onto the loop and its duplicates fused, the loop edge added, the essential
 // graph optimized, then a global bundle adjustment (aborted and restarted by a newer loop).
 //
-// Detection holds the map's mutex only for the database query; each candidate is verified on a
+// With a CNN global descriptor (--place-recognition cnn, docs/vpr.md) the candidate step is the
+// retriever with the adaptive gate instead of the keyframe database: the descriptor of each
+// keyframe's left image is computed in the closer's thread (not under the map's lock), scored
+// against the past keyframes but the last 20, and the top 5 survivors above the gate's threshold
+// (neither culled nor covisible with the keyframe) go through the same consistency check and
+// verification as BoW candidates.
+//
+// Detection holds the map's mutex only for the candidate step; each candidate is verified on a
 // copy of what it reads (detail::LoopSnapshot) without the mutex, so tracking does not wait for
 // it, and the result is applied only if the map's epoch is still the one of the copy (else the
 // verification is redone on a new copy, at most kMaxAttempts times in all). Changes by local
@@ -23,13 +30,16 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
+#include "orbgpu/place/global_retriever.hpp"
 #include "orbgpu/place/loop_consistency.hpp"
 #include "orbgpu/slam/local_mapper.hpp"
 #include "orbgpu/slam/map.hpp"
 #include "orbgpu/slam/relocalizer.hpp"
+#include "orbgpu/vpr/global_descriptor.hpp"
 
 namespace orbgpu::slam {
 
@@ -56,6 +66,32 @@ struct LoopEvent {
   double snapshot_ms = 0, correction_ms = 0, fuse_ms = 0, essential_graph_ms = 0;
 };
 
+// One keyframe's query of the CNN retriever.
+struct RetrieverQuery {
+  std::uint64_t keyframe = 0;
+  double threshold = 0;    // the gate's threshold the query was judged by
+  double best_score = 0;   // the best cosine over the scored keyframes (0 when none was scored)
+  std::size_t scored = 0;  // past keyframes scored: all but the last 20 added
+  std::vector<place::RetrievalMatch> survivors;  // at or above the threshold, best first, at most 5
+  double descriptor_ms = 0;  // wall clock of the keyframe's descriptor
+};
+
+// What the CNN retriever did (enabled only with a global descriptor).
+struct RetrieverStats {
+  bool enabled = false;
+  std::string model;        // the descriptor's name, with its backend
+  int dimension = 0;
+  std::size_t exclude_recent = 0, top_k = 0;  // delta and K
+  int described = 0;        // keyframes whose descriptor was computed
+  double descriptor_ms = 0; // their total wall clock
+  int without_descriptor = 0;  // keyframes without an image (from a map file) or with a zero descriptor
+  int survivors = 0;        // summed over the queries
+  int candidates = 0;       // survivors passed on (neither culled nor covisible), summed
+  int accepted = 0;         // loops accepted at a retriever candidate
+  int relocalization_queries = 0, relocalization_candidates = 0;  // lost frames described, keyframes offered
+  std::vector<RetrieverQuery> queries;  // in keyframe order
+};
+
 struct LoopClosingStats {
   int queries = 0;     // keyframes queried
   int candidates = 0;  // candidates the database returned, summed over the queries
@@ -66,20 +102,26 @@ struct LoopClosingStats {
   // the IMU initialization) while they ran on their copy.
   int verifications_redone = 0;
   std::vector<LoopEvent> events;
+  RetrieverStats retriever;
 };
 
 struct LoopClosingParams {
   int min_keyframes = 10;        // ORB-SLAM: no loop detection in a map with fewer keyframes,
   int keyframes_between = 10;    // nor within this many keyframes of the last closed loop
   int global_ba_iterations = 10;
+  place::RetrieverParams retriever;  // with a CNN global descriptor: delta, K and the gate
 };
 
 class LoopCloser {
  public:
   // `relocalizer` holds the keyframe database (its keyframes added by tracking) and the
   // vocabulary; `inertial`: stereo-inertial run (the correction is 4-DoF once the IMU is initialized).
+  // `descriptor`: the CNN global descriptor for the retriever's candidate step (null: BoW);
+  // `frame_descriptor`: another instance of the same model for relocalization_candidates() (it
+  // runs in the tracking thread; null: none).
   LoopCloser(Map& map, LocalMapper& mapper, Tracker& tracker, const Relocalizer& relocalizer, bool threaded,
-             bool inertial, LoopClosingParams params = {});
+             bool inertial, LoopClosingParams params = {}, std::unique_ptr<vpr::GlobalDescriptor> descriptor = nullptr,
+             std::unique_ptr<vpr::GlobalDescriptor> frame_descriptor = nullptr);
   ~LoopCloser();
   LoopCloser(const LoopCloser&) = delete;
   LoopCloser& operator=(const LoopCloser&) = delete;
@@ -93,6 +135,12 @@ class LoopCloser {
   // Forgets the queue and the consistency state (the map was reset; after flush()).
   void reset();
   LoopClosingStats stats() const;
+  // Whether keyframes need KeyFrame::place_image (a global descriptor is in use).
+  bool uses_images() const { return descriptor_ != nullptr; }
+  // Relocalization of a lost frame (the tracker, under the map's lock): the keyframes of the
+  // retriever scoring at least the gate's threshold against the descriptor of frame.left_image,
+  // the last delta included, best first, at most K; empty without an image or a frame descriptor.
+  std::vector<place::KeyframeId> relocalization_candidates(const Frame& frame);
 
  private:
   // Stale: the map's epoch changed since the verification's copy; nothing was applied.
@@ -101,6 +149,12 @@ class LoopCloser {
 
   void run();
   void process(KeyFrame* kf);
+  // The keyframe's descriptor from its place_image (released), computed without the map's lock;
+  // empty when it has no image or the network gave a zero vector.
+  std::vector<float> describe(KeyFrame* kf);
+  // The retriever's candidates for `kf` (under the map's lock); records the query.
+  std::vector<place::KeyframeId> retriever_candidates(const KeyFrame& kf, std::vector<float> descriptor,
+                                                      double descriptor_ms);
   // Verifies a (pinned) candidate and closes the loop when accepted; records the event.
   bool verify_and_close(KeyFrame* kf, KeyFrame* candidate);
   Attempt attempt_loop(KeyFrame* kf, KeyFrame* candidate, LoopEvent& event);
@@ -120,6 +174,8 @@ class LoopCloser {
   std::uint64_t last_loop_kf_ = 0;
   bool any_loop_ = false;
   int map_count_ = 1;
+  std::unique_ptr<vpr::GlobalDescriptor> descriptor_, frame_descriptor_;
+  std::unique_ptr<place::GlobalRetriever> retriever_;  // with descriptor_; emptied for a new map
 
   mutable std::mutex mutex_;  // queue, stats, busy_
   std::condition_variable cv_;
