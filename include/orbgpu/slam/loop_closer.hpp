@@ -14,6 +14,13 @@
 // (neither culled nor covisible with the keyframe) go through the same consistency check and
 // verification as BoW candidates.
 //
+// Detection holds the map's mutex only for the candidate step; each candidate is verified on a
+// copy of what it reads (detail::LoopSnapshot) without the mutex, so tracking does not wait for
+// it, and the result is applied only if the map's epoch is still the one of the copy (else the
+// verification is redone on a new copy, at most kMaxAttempts times in all). Changes by local
+// mapping that keep the epoch (local BA, culling, fusion) may happen meanwhile, as in ORB-SLAM3,
+// whose loop detection runs beside local mapping.
+//
 // Threaded, the closer takes keyframes from its own queue in its own thread and the global BA
 // runs in another; sequential, run_queued() does all of it in the caller's thread, so the result
 // depends only on the input.
@@ -52,6 +59,11 @@ struct LoopEvent {
   double jump_m = 0;
   bool implausible = false;
   double ms = 0;                    // wall clock of the verification (and correction when accepted)
+  // How long the map's mutex (which tracking needs) was held: to copy what the verification
+  // reads (the verification itself runs on the copy), and, for an accepted loop, to move the
+  // current group and fuse its points (fuse_ms of it the fusion), and to optimize the essential
+  // graph.
+  double snapshot_ms = 0, correction_ms = 0, fuse_ms = 0, essential_graph_ms = 0;
 };
 
 // One keyframe's query of the CNN retriever.
@@ -86,6 +98,9 @@ struct LoopClosingStats {
   int detected = 0;    // candidates that passed the consistency check (verified)
   int accepted = 0;    // loops closed
   int global_ba_runs = 0, global_ba_aborted = 0, global_ba_applied = 0;
+  // Verifications run again because the map moved as a whole (a loop correction, a global BA,
+  // the IMU initialization) while they ran on their copy.
+  int verifications_redone = 0;
   std::vector<LoopEvent> events;
   RetrieverStats retriever;
 };
@@ -128,6 +143,10 @@ class LoopCloser {
   std::vector<place::KeyframeId> relocalization_candidates(const Frame& frame);
 
  private:
+  // Stale: the map's epoch changed since the verification's copy; nothing was applied.
+  enum class Attempt { Done, Stale };
+  static constexpr int kMaxAttempts = 3;
+
   void run();
   void process(KeyFrame* kf);
   // The keyframe's descriptor from its place_image (released), computed without the map's lock;
@@ -136,7 +155,11 @@ class LoopCloser {
   // The retriever's candidates for `kf` (under the map's lock); records the query.
   std::vector<place::KeyframeId> retriever_candidates(const KeyFrame& kf, std::vector<float> descriptor,
                                                       double descriptor_ms);
-  void close(KeyFrame* kf, KeyFrame* loop, std::vector<MapPoint*> matches, const Rigid3& T_cw, LoopEvent& event);
+  // Verifies a (pinned) candidate and closes the loop when accepted; records the event.
+  bool verify_and_close(KeyFrame* kf, KeyFrame* candidate);
+  Attempt attempt_loop(KeyFrame* kf, KeyFrame* candidate, LoopEvent& event);
+  Attempt close(KeyFrame* kf, KeyFrame* loop, std::vector<MapPoint*> matches, const Rigid3& T_cw, std::uint64_t epoch,
+                LoopEvent& event);
   void start_global_ba(std::uint64_t loop_kf_id);
   void global_ba(std::uint64_t loop_kf_id);
   void stop_global_ba();
