@@ -74,7 +74,9 @@ Retrieval GlobalRetriever::query_and_add(KeyframeId id, std::vector<float> descr
   if (std::find(ids_.begin(), ids_.end(), id) != ids_.end())
     throw std::invalid_argument("GlobalRetriever: keyframe " + std::to_string(id) + " is already stored");
   Retrieval result = query(descriptor);
-  if (result.scored > 0) gate_.record(result.best_score);
+  // Every score of the query, not only its best: a revisit's few high scores among the many
+  // against the rest of the map barely move the distribution, so tau stays where it was.
+  for (std::size_t k = 0; k < result.scored; ++k) gate_.record(score(k, descriptor));
   add(id, std::move(descriptor));
   return result;
 }

@@ -193,8 +193,8 @@ void LoopCloser::process(KeyFrame* kf) {
   }
   const place::KeyframeDatabase& database = relocalizer_.database();
   if (kf->bad || !database.contains(kf->id)) return;
-  // Every keyframe enters the retriever (and its best score the gate), also where no loop is
-  // looked for.
+  // Every keyframe enters the retriever (and its scores the gate), also where no loop is looked
+  // for.
   std::vector<place::KeyframeId> retrieved;
   if (retriever_) {
     kf->global_descriptor = descriptor;
@@ -214,7 +214,9 @@ void LoopCloser::process(KeyFrame* kf) {
     for (const place::PlaceCandidate& c : database.loop_candidates(kf->id, kf->bow, min_score, graph))
       if (!map_.all_keyframes().at(c.id)->bad) candidates.push_back(c.id);
   }
-  const std::vector<place::KeyframeId> consistent = consistency_.update(candidates, graph);
+  // The gate replaces BoW's candidate selection and its temporal consistency check: a survivor
+  // goes straight to geometric verification (a revisit's queries need not pass in a row).
+  const std::vector<place::KeyframeId> consistent = retriever_ ? candidates : consistency_.update(candidates, graph);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     ++stats_.queries;

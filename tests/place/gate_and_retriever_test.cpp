@@ -108,17 +108,52 @@ TEST(GlobalRetriever, RankAllIncludesTheRecentKeyframes) {
   EXPECT_THROW(retriever.rank_all(std::vector<float>(3, 0.0f)), std::invalid_argument);
 }
 
-TEST(GlobalRetriever, EachQueryAddsItsBestScoreToTheGate) {
+TEST(GlobalRetriever, EachQueryAddsAllItsScoresToTheGate) {
   GlobalRetriever retriever(40);
   for (KeyframeId k = 0; k < 40; ++k) {
     const Retrieval r = retriever.query_and_add(k, unit(40, k, (k + 1) % 40, 0.0f));
     EXPECT_EQ(r.scored, k > 20 ? k - 20 : 0);
   }
-  // Queries 21..39 scored some keyframe (best cosine 0): 19 scores in the gate.
-  EXPECT_EQ(retriever.gate().count(), 19u);
+  // Query k (21..39) scored k - 20 keyframes, each at cosine 0: 1 + 2 + ... + 19 scores.
+  EXPECT_EQ(retriever.gate().count(), 190u);
   EXPECT_NEAR(retriever.gate().mean(), 0.0, 1e-12);
   EXPECT_EQ(retriever.gate().threshold(), 0.75);
   EXPECT_EQ(kMinLoopInliers, 10);
+}
+
+// Keyframe k of an ordinary run: a shared direction (axis 0) of weight a_k in [0.6, 0.9] and an
+// axis of its own, so two of them score a_j a_k: a spread of unrelated-place scores.
+std::vector<float> ordinary(std::size_t dim, std::size_t k) {
+  const float a = 0.6f + 0.3f * static_cast<float>((k * 7) % 10) / 9.0f;
+  return unit(dim, 1 + k, 0, a);
+}
+
+TEST(GlobalRetriever, ARevisitsHighScoresBarelyMoveTheThreshold) {
+  constexpr std::size_t kDim = 96, kOrdinary = 60, kRevisits = 8;
+  GlobalRetriever retriever(kDim);
+  AdaptiveGate best_only;  // the gate fed with each query's best score alone, for contrast
+  const auto query = [&](KeyframeId id, std::vector<float> d) {
+    const Retrieval r = retriever.query_and_add(id, std::move(d));
+    if (r.scored > 0) best_only.record(r.best_score);
+    return r;
+  };
+  for (KeyframeId k = 0; k < kOrdinary; ++k) query(k, ordinary(kDim, k));
+  const double before = retriever.gate().threshold();
+  EXPECT_GT(before, 0.75) << "the ordinary scores must set tau above its lower bound";
+  EXPECT_LT(before, 0.9);
+  // The revisit: keyframes 0..7 seen again, each at cosine 0.93 (the rest of the vector on an
+  // axis of its own), among the many scores of each query against the other keyframes.
+  for (std::size_t j = 0; j < kRevisits; ++j) {
+    std::vector<float> d = unit(kDim, 1 + kOrdinary + j, 0, 0.0f);
+    const std::vector<float> old = ordinary(kDim, j);
+    for (std::size_t i = 0; i < kDim; ++i) d[i] = 0.93f * old[i] + std::sqrt(1.0f - 0.93f * 0.93f) * d[i];
+    const Retrieval r = query(kOrdinary + j, d);
+    ASSERT_FALSE(r.survivors.empty()) << "revisit query " << j << " at tau " << r.threshold;
+    EXPECT_EQ(r.survivors[0].id, j);
+  }
+  EXPECT_NEAR(retriever.gate().threshold(), before, 0.02);
+  // Best scores alone: the revisit's own scores dominate and tau climbs past them.
+  EXPECT_GT(best_only.threshold(), 0.93);
 }
 
 TEST(GlobalRetriever, BadInput) {

@@ -214,9 +214,44 @@ TEST(CnnLoopClosing, TheLastDeltaKeyframesAreNeverCandidatesAndTheGateJudgesByEa
       for (const place::RetrievalMatch& m : q.survivors) EXPECT_TRUE(is_old(m.id)) << "survivor " << m.id;
       EXPECT_FALSE(q.survivors.empty()) << "keyframe " << q.keyframe;
     }
-    if (q.scored > 0) gate.record(q.best_score);
+    // The gate's distribution: every score of every query, against all but the last delta.
+    const std::vector<float>& d = s.keyframes[i]->global_descriptor;
+    for (std::size_t k = 0; k < q.scored; ++k) {
+      const std::vector<float>& stored = s.keyframes[k]->global_descriptor;
+      double dot = 0.0;
+      for (std::size_t e = 0; e < d.size(); ++e) dot += static_cast<double>(stored[e]) * d[e];
+      gate.record(dot);
+    }
   }
   EXPECT_TRUE(adaptive_seen) << "the scene must reach the gate's 10 scores";
+}
+
+// The gate replaces BoW's temporal consistency check: every query's survivors are verified at
+// once, without waiting for candidates in consecutive queries (none here is covisible with its
+// query: each place has points of its own).
+TEST(CnnLoopClosing, EverySurvivorGoesStraightToVerification) {
+  CnnLoopScene s;
+  build(s, 15);
+  const Outcome o = close_loops(s);
+  ASSERT_EQ(o.stats.accepted, 1);
+  std::uint64_t loop_keyframe = 0;
+  for (const LoopEvent& e : o.stats.events)
+    if (e.accepted) loop_keyframe = e.keyframe;
+  int queries_with_survivors = 0;
+  for (const RetrieverQuery& q : o.stats.retriever.queries) {
+    if (q.keyframe > loop_keyframe) break;  // within keyframes_between of the loop: not looked for
+    int verified = 0;
+    for (const LoopEvent& e : o.stats.events) verified += e.keyframe == q.keyframe ? 1 : 0;
+    if (q.keyframe == loop_keyframe) {
+      EXPECT_GE(verified, 1);  // verification stops at the accepted survivor
+    } else {
+      EXPECT_EQ(verified, static_cast<int>(q.survivors.size())) << "keyframe " << q.keyframe;
+    }
+    queries_with_survivors += q.survivors.empty() ? 0 : 1;
+  }
+  EXPECT_GE(queries_with_survivors, 2) << "the look-alikes and the current group must reach the gate";
+  // The first keyframe back at A closes the loop: no run of consecutive queries is needed.
+  EXPECT_EQ(loop_keyframe, static_cast<std::uint64_t>(kOld + kElsewhere));
 }
 
 // Relocalization asks the retriever with a lost frame's image: the recent keyframes count too.

@@ -41,9 +41,10 @@ class GlobalRetriever {
   /// Scores `descriptor` against every stored keyframe but the last exclude_recent added and
   /// keeps those passing the current threshold. No state changes.
   Retrieval query(const std::vector<float>& descriptor) const;
-  /// query(), then the query's best score (when it scored any keyframe) enters the gate's
-  /// distribution, then the keyframe is stored. So the distribution is the best score of each
-  /// earlier query, and a query is judged by the scores before it.
+  /// query(), then every score the query computed (against all but the last exclude_recent
+  /// keyframes, in insertion order) enters the gate's distribution, then the keyframe is stored.
+  /// So the distribution is all scores of every earlier query, and a query is judged by the
+  /// scores before it.
   Retrieval query_and_add(KeyframeId id, std::vector<float> descriptor);
   /// Relocalization: the stored keyframes, the last exclude_recent included, scoring at least the
   /// current threshold against `descriptor`, best first (ties by smaller id), at most K. No state

@@ -11,8 +11,8 @@
 // retriever with the adaptive gate instead of the keyframe database: the descriptor of each
 // keyframe's left image is computed in the closer's thread (not under the map's lock), scored
 // against the past keyframes but the last 20, and the top 5 survivors above the gate's threshold
-// (neither culled nor covisible with the keyframe) go through the same consistency check and
-// verification as BoW candidates.
+// (neither culled nor covisible with the keyframe) go straight to the same verification as BoW
+// candidates: the gate replaces the temporal consistency check too.
 //
 // Threaded, the closer takes keyframes from its own queue in its own thread and the global BA
 // runs in another; sequential, run_queued() does all of it in the caller's thread, so the result
