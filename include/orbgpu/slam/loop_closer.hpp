@@ -11,8 +11,8 @@
 // retriever with the adaptive gate instead of the keyframe database: the descriptor of each
 // keyframe's left image is computed in the closer's thread (not under the map's lock), scored
 // against the past keyframes but the last 20, and the top 5 survivors above the gate's threshold
-// (neither culled nor covisible with the keyframe) go through the same consistency check and
-// verification as BoW candidates.
+// (neither culled nor covisible with the keyframe) go straight to the same verification as BoW
+// candidates: the gate replaces the temporal consistency check too.
 //
 // Detection holds the map's mutex only for the candidate step; each candidate is verified on a
 // copy of what it reads (detail::LoopSnapshot) without the mutex, so tracking does not wait for
