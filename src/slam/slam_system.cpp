@@ -182,7 +182,11 @@ FrameReport SlamSystem::process(std::int64_t timestamp_ns, StereoFeatures featur
     const auto t1 = std::chrono::steady_clock::now();
     mapper_.insert(result.new_keyframe);
     if (config_.sequential) report.local_mapping_ms = ms_since(t1);
-    if (loop_closer_) loop_closer_->run_queued();
+    if (loop_closer_) {
+      const auto t2 = std::chrono::steady_clock::now();
+      loop_closer_->run_queued();
+      if (config_.sequential) report.loop_closing_ms = ms_since(t2);
+    }
   }
   if (result.reset_map) {
     flush();

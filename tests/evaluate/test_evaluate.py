@@ -1,6 +1,6 @@
 """orbgpu-evaluate: suite files, resuming, the report against orbgpu-eval, the --quick suite.
 
-Usage: test_evaluate.py CASE BIN_DIR WORK_DIR (CASE: suite_parsing, kitti_ground_truth, resume,
+Usage: test_evaluate.py CASE BIN_DIR WORK_DIR (CASE: suite_parsing, kitti_ground_truth, kitti_target, resume,
 report_matches_eval, quick). BIN_DIR holds orbgpu-evaluate and the tools it drives; its modules are
 imported from BIN_DIR/../share/orbgpu/evaluate."""
 
@@ -16,7 +16,7 @@ CASE, BIN_DIR, WORK_DIR = sys.argv[1], os.path.abspath(sys.argv[2]), os.path.abs
 SHARE = os.path.join(os.path.dirname(BIN_DIR), "share", "orbgpu", "evaluate")
 sys.path.insert(0, SHARE)
 
-from orbgpu_evaluate import figures, results  # noqa: E402
+from orbgpu_evaluate import figures, report, results  # noqa: E402
 from orbgpu_evaluate.runs import _kitti_ground_truth  # noqa: E402
 from orbgpu_evaluate.suite import DatasetSource, SuiteError, SynthSource, load_suite, parse_suite_text  # noqa: E402
 from orbgpu_evaluate.tools import presets_from_help  # noqa: E402
@@ -186,6 +186,18 @@ class KittiGroundTruth(unittest.TestCase):
         self.assertIn("1 poses", str(caught.exception))
 
 
+class KittiTarget(unittest.TestCase):
+    def test_t_rel_target_on_kittis_windows_only(self):
+        def summary(median, sequential):
+            return {"median": {"t_rel": median}, "sequential": None if sequential == "none" else {"t_rel": sequential}}
+        self.assertTrue(report.kitti_target_met((100.0, 800.0), summary(0.6, 0.9)))
+        self.assertFalse(report.kitti_target_met((100.0, 800.0), summary(0.6, 1.0)))
+        self.assertFalse(report.kitti_target_met((100.0, 800.0), summary(1.2, 0.5)))
+        self.assertFalse(report.kitti_target_met((100.0, 800.0), summary(None, 0.5)))  # shorter than 100 m
+        self.assertTrue(report.kitti_target_met([100, 800], summary(0.5, "none")))
+        self.assertIsNone(report.kitti_target_met((5.0, 40.0), summary(0.5, 0.5)))
+
+
 class Resume(unittest.TestCase):
     def test_finished_runs_are_not_redone(self):
         work = fresh_dir("resume")
@@ -301,14 +313,7 @@ class ReportMatchesEval(unittest.TestCase):
             threaded = summary["threaded_runs"]
             self.assertEqual(summary["median"]["ate_se3"], (threaded[0]["ate_se3"] + threaded[1]["ate_se3"]) / 2)
             self.assertEqual(summary["median"]["fps"], (threaded[0]["fps"] + threaded[1]["fps"]) / 2)
-            features = []
-            for run in threaded:
-                frames = json.load(open(os.path.join(run["folder"], "stats.json"), encoding="utf-8"))["frames"]
-                features += [f["features_ms"] for f in frames if f["state"] != "skipped"]
-            timing = summary["timing_ms"]["features"]
-            self.assertEqual(timing["count"], len(features))
-            self.assertAlmostEqual(timing["mean"], sum(features) / len(features), places=9)
-            self.assertEqual(timing["max"], max(features))
+            self.check_timing_table(sequence["name"], backend, summary, markdown)
             self.assertIn(f"| {sequence['name']} | easy | stereo | {backend} | 2 | ", markdown)
             self.assertIn(f"{summary['median']['ate_se3'] * 100:.3f}", markdown)
         gap = sequence["gap"]["portable"]
@@ -322,6 +327,50 @@ class ReportMatchesEval(unittest.TestCase):
         for path in sequence["figures"].values():
             self.assertTrue(os.path.getsize(path) > 0, path)
             self.assertIn(os.path.relpath(path, out), markdown)
+
+    def check_timing_table(self, name, backend, summary, markdown):
+        """The per-stage timing recomputed from the kept stats.json: per frame of the threaded runs, per
+        keyframe of the sequential run; every stage with samples is a row of report.md."""
+        expected = {stage: [] for stage in ("features", "extraction_left", "extraction_right", "stereo_matching",
+                                            "tracking", "local_mapping", "loop_closing", "loop_detection")}
+        parts = {"extraction_left": "left_extraction_ms", "extraction_right": "right_extraction_ms",
+                 "stereo_matching": "stereo_matching_ms"}
+        for run in summary["threaded_runs"]:
+            frames = json.load(open(os.path.join(run["folder"], "stats.json"), encoding="utf-8"))["frames"]
+            for f in frames:
+                if f["state"] == "skipped":
+                    continue
+                expected["features"].append(f["features_ms"])
+                expected["tracking"].append(f["tracking_ms"])
+                for stage, key in parts.items():
+                    expected[stage].append(f[key])
+                self.assertLessEqual(sum(f[key] for key in parts.values()), f["features_ms"])
+        stats = json.load(open(os.path.join(summary["sequential"]["folder"], "stats.json"), encoding="utf-8"))
+        self.assertTrue(stats["summary"]["loop_closing"])
+        self.assertEqual(stats["loops"], [], "the 1 s sequence has no loop to verify")
+        for f in stats["frames"]:
+            if f["keyframe"]:
+                expected["local_mapping"].append(f["local_mapping_ms"])
+                expected["loop_closing"].append(f["loop_closing_ms"])
+                expected["loop_detection"].append(f["loop_closing_ms"])  # no candidate verified
+        self.assertGreaterEqual(len(expected["loop_closing"]), 1)
+        try:
+            import numpy
+        except ImportError:
+            numpy = None  # the percentiles are then not recomputed
+        for stage, values in expected.items():
+            t = summary["timing_ms"][stage]
+            self.assertIsNotNone(t, stage)
+            self.assertEqual(t["count"], len(values), stage)
+            self.assertEqual(t["max"], max(values), stage)
+            self.assertAlmostEqual(t["mean"], sum(values) / len(values), places=9, msg=stage)
+            for p in ((50, 90, 99) if numpy is not None else ()):
+                self.assertAlmostEqual(t[f"p{p}"], float(numpy.percentile(values, p)), places=9, msg=stage)
+            self.assertIn(f"| {name} | {backend} | {stage} | {len(values)} | {t['mean']:.2f} | {t['p50']:.2f} | "
+                          f"{t['p90']:.2f} | {t['p99']:.2f} | {t['max']:.2f} |", markdown)
+        for stage in ("loop_verification", "loop_correction"):
+            self.assertIsNone(summary["timing_ms"][stage], stage)
+            self.assertNotIn(f"| {name} | {backend} | {stage} |", markdown)
 
     def test_2_figure_errors_equal_eval(self):
         try:
@@ -368,7 +417,8 @@ class Quick(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    classes = {"suite_parsing": SuiteParsing, "kitti_ground_truth": KittiGroundTruth, "resume": Resume,
+    classes = {"suite_parsing": SuiteParsing, "kitti_ground_truth": KittiGroundTruth, "kitti_target": KittiTarget,
+               "resume": Resume,
                "report_matches_eval": ReportMatchesEval, "quick": Quick}
     os.makedirs(WORK_DIR, exist_ok=True)
     suite = unittest.defaultTestLoader.loadTestsFromTestCase(classes[CASE])

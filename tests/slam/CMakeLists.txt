@@ -29,6 +29,15 @@ target_link_libraries(orbgpu_slam_tests PRIVATE orbgpu_slam Ceres::ceres GTest::
 target_include_directories(orbgpu_slam_tests PRIVATE ${ORBGPU_SOURCE_DIR}/src/slam)
 gtest_discover_tests(orbgpu_slam_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS slam)
 
+# orbgpu-slam's feature pipeline (tools/slam), timed in parts, against Extractor::extract_stereo.
+if(TARGET orbgpu_test_support)
+  add_executable(orbgpu_slam_feature_pipeline_tests test_feature_pipeline.cpp
+                 ${ORBGPU_SOURCE_DIR}/tools/slam/feature_pipeline.cpp)
+  target_include_directories(orbgpu_slam_feature_pipeline_tests PRIVATE ${ORBGPU_SOURCE_DIR}/tools)
+  target_link_libraries(orbgpu_slam_feature_pipeline_tests PRIVATE orbgpu_test_support GTest::gtest_main)
+  gtest_discover_tests(orbgpu_slam_feature_pipeline_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60 LABELS slam)
+endif()
+
 if(TARGET orbgpu-slam AND TARGET orbgpu-synth AND TARGET orbgpu-eval)
   if(NOT TARGET orbgpu_eval)
     add_subdirectory(${ORBGPU_SOURCE_DIR}/src/eval ${CMAKE_CURRENT_BINARY_DIR}/orbgpu_eval)

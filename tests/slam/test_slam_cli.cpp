@@ -130,6 +130,49 @@ TEST_F(SlamCli, ThreadedLocalMappingTracksTheSequence) {
   EXPECT_EQ(r.output.find(" 0.00 ms local mapping"), std::string::npos) << r.output;
 }
 
+// stats.json splits a frame's feature time into the left extraction, the right extraction and
+// stereo matching (host backends), and times loop closing per keyframe in sequential mode; the
+// stages are disjoint parts of the run's wall time.
+TEST_F(SlamCli, StatsSplitTheStageTimesConsistently) {
+  const fs::path out = root_ / "stage_times";
+  ASSERT_EQ(slam(sequence_, out, "--mode stereo --backend reference --sequential").status, 0);
+  const nlohmann::json stats = nlohmann::json::parse(read_file(out / "stats.json"));
+  double stages_ms = 0;
+  int keyframes = 0;
+  for (const auto& f : stats["frames"]) {
+    ASSERT_NE(f["state"], "skipped");
+    for (const char* key : {"left_extraction_ms", "right_extraction_ms", "stereo_matching_ms", "loop_closing_ms"})
+      ASSERT_TRUE(f.contains(key) && f[key].is_number()) << key << " missing at frame " << f["index"];
+    const double left = f["left_extraction_ms"], right = f["right_extraction_ms"], matching = f["stereo_matching_ms"];
+    const double features = f["features_ms"];
+    EXPECT_GT(left, 0.0);
+    EXPECT_GT(right, 0.0);
+    EXPECT_GT(matching, 0.0);
+    EXPECT_LE(left + right + matching, features) << "frame " << f["index"];
+    const double closing = f["loop_closing_ms"];
+    if (f["keyframe"].get<bool>()) {
+      ++keyframes;
+      EXPECT_GT(f["local_mapping_ms"].get<double>(), 0.0) << "frame " << f["index"];
+      if (stats["summary"]["loop_closing"].get<bool>()) EXPECT_GT(closing, 0.0) << "frame " << f["index"];
+    } else {
+      EXPECT_EQ(closing, 0.0) << "frame " << f["index"];
+    }
+    stages_ms += features + f["tracking_ms"].get<double>() + f["local_mapping_ms"].get<double>() + closing;
+  }
+  EXPECT_GE(keyframes, 2);
+  EXPECT_LE(stages_ms, 1000.0 * stats["summary"]["wall_s"].get<double>());
+
+  // Threaded, the closer runs on its own thread: no per-frame loop closing time.
+  const fs::path threaded = root_ / "stage_times_threaded";
+  ASSERT_EQ(slam(sequence_, threaded, "--mode stereo --backend portable").status, 0);
+  for (const auto& f : nlohmann::json::parse(read_file(threaded / "stats.json"))["frames"]) {
+    EXPECT_EQ(f["loop_closing_ms"].get<double>(), 0.0);
+    EXPECT_LE(f["left_extraction_ms"].get<double>() + f["right_extraction_ms"].get<double>() +
+                  f["stereo_matching_ms"].get<double>(),
+              f["features_ms"].get<double>());
+  }
+}
+
 TEST_F(SlamCli, EmptyCam0ListIsAnErrorNamingCam0) {
   const fs::path seq = copy_sequence("empty_cam0", 3);
   const fs::path csv = seq / "mav0" / "cam0" / "data.csv";

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <utility>
 
 #ifdef ORBGPU_WITH_CUDA
 #include "orbgpu/cuda_extractor.hpp"
@@ -30,8 +31,11 @@ FeaturePipeline::FeaturePipeline(const ExtractorConfig& config, Backend backend)
     return;
   }
 #endif
-  host_ = std::make_unique<Extractor>(config, backend);
-  scales_ = host_->scales();
+  host_left_ = std::make_unique<Extractor>(config, backend);
+  host_right_ = std::make_unique<Extractor>(config, backend);
+  // The matcher Extractor::extract_stereo uses on this backend.
+  matcher_ = backend == Backend::Reference ? StereoMatcher::Reference : StereoMatcher::Portable;
+  scales_ = host_left_->scales();
 }
 
 FeaturePipeline::~FeaturePipeline() = default;
@@ -50,18 +54,31 @@ void FeaturePipeline::submit(const cv::Mat& left, const cv::Mat& right) {
   submit_ms_ = ms_since(t0);
 }
 
-StereoFeatures FeaturePipeline::take(double& ms) {
+StereoFeatures FeaturePipeline::take(Times& times) {
   if (!pending_) throw std::logic_error("FeaturePipeline: nothing submitted");
   const auto t0 = Clock::now();
+  times = Times{};
+  pending_ = false;  // taken, even when it turns out to be a bad pair
+  const cv::Mat left = std::move(left_), right = std::move(right_);
   StereoFeatures out;
 #ifdef ORBGPU_WITH_CUDA
   if (cuda_) out = cuda_->extractor.collect_stereo();
 #endif
-  if (host_) out = host_->extract_stereo(left_, right_, calibration_);
-  pending_ = false;
-  left_.release();
-  right_.release();
-  ms = submit_ms_ + ms_since(t0);
+  if (host_left_) {
+    // Extractor::extract_stereo(left, right, calibration)'s steps, in its order (match_stereo
+    // checks the sizes and the calibration as it does).
+    auto t = Clock::now();
+    out.right = host_right_->extract(right, LappingArea{0, 0});
+    times.right_ms = ms_since(t);
+    t = Clock::now();
+    out.left = host_left_->extract(left, LappingArea{0, 0});
+    times.left_ms = ms_since(t);
+    t = Clock::now();
+    out.matches = match_stereo(out.left, out.right, host_left_->pyramid(), host_right_->pyramid(), scales_,
+                               calibration_, matcher_);
+    times.stereo_matching_ms = ms_since(t);
+  }
+  times.total_ms = submit_ms_ + ms_since(t0);
   return out;
 }
 

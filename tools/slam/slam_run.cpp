@@ -168,7 +168,12 @@ RunSummary run_slam(const SlamOptions& options) {
     const std::int64_t timestamp = next_timestamp;
     const slam::ImuMeasurements imu = std::move(next_imu);
     FrameStats& stats = summary.frames[i];
-    StereoFeatures f = features->take(stats.features_ms);
+    FeaturePipeline::Times times;
+    StereoFeatures f = features->take(times);
+    stats.features_ms = times.total_ms;
+    stats.left_extraction_ms = times.left_ms;
+    stats.right_extraction_ms = times.right_ms;
+    stats.stereo_matching_ms = times.stereo_matching_ms;
     next = submit_from(next + 1);  // the GPU extracts the next frame while frame i is tracked
     ++loaded;
     stats.report = system.process(timestamp, std::move(f), imu);

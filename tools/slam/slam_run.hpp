@@ -16,6 +16,9 @@ struct FrameStats {
   bool skipped = false;      // no stereo pair in the input, or its images could not be read
   std::string skip_reason;
   double features_ms = 0;    // extraction of both images and stereo matching
+  // Its parts (FeaturePipeline::Times): unset on the Cuda backend, which extracts a pair as one
+  // device submission.
+  std::optional<double> left_extraction_ms, right_extraction_ms, stereo_matching_ms;
 };
 
 struct RunSummary {

@@ -41,9 +41,16 @@ void write_stats_json(const std::filesystem::path& file, const SlamOptions& opti
       o["new_map"] = f.report.new_map;
       o["relocalized"] = f.report.relocalized;
       o["features_ms"] = f.features_ms;  // extraction of both images and stereo matching
+      const auto optional_ms = [](const std::optional<double>& ms) {
+        return ms ? nlohmann::ordered_json(*ms) : nlohmann::ordered_json(nullptr);
+      };
+      o["left_extraction_ms"] = optional_ms(f.left_extraction_ms);  // null: Cuda (one submission per pair)
+      o["right_extraction_ms"] = optional_ms(f.right_extraction_ms);
+      o["stereo_matching_ms"] = optional_ms(f.stereo_matching_ms);
       o["tracking_ms"] = f.report.tracking_ms;
       o["tracking_cpu_ms"] = f.report.tracking_cpu_ms;
       o["local_mapping_ms"] = f.report.local_mapping_ms;
+      o["loop_closing_ms"] = f.report.loop_closing_ms;
       o["map_keyframes"] = f.report.map_keyframes;
       o["map_points"] = f.report.map_points;
       if (summary.mode == "stereo-inertial") {

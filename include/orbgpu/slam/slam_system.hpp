@@ -34,6 +34,9 @@ struct FrameReport {
   double tracking_ms = 0;          // wall clock
   double tracking_cpu_ms = 0;      // CPU time of the tracking thread (robust to a loaded machine)
   double local_mapping_ms = 0;     // sequential mode: local mapping of this frame's keyframe
+  // Sequential mode with loop closing: its detection, verification and (for a loop) correction
+  // with the global BA, for this frame's keyframe (threaded, the closer runs on its own thread).
+  double loop_closing_ms = 0;
   int map_keyframes = 0, map_points = 0;
   // Stereo-inertial.
   bool imu_initialized = false;

@@ -189,6 +189,8 @@ def main(argv: List[str], suites_dir: str) -> int:
             backends_report[backend] = report.backend_summary(threaded, sequential if os.path.isdir(sequential) else None)
         item["backends"] = backends_report
         item["gap"] = report.gaps(backends_report)
+        item["kitti_target_met"] = {backend: report.kitti_target_met(sequence.windows, summary)
+                                    for backend, summary in backends_report.items()}
         if run_errors:
             item["run_errors"] = run_errors
         if not args.no_figures:

@@ -4,7 +4,7 @@ import json
 import os
 from typing import Dict, List, Optional
 
-from .results import METRICS, STAGES, files_identical, median, read_run, stage_samples, timing_summary
+from .results import KEYFRAME_STAGES, METRICS, STAGES, files_identical, median, read_run, stage_samples, timing_summary
 
 
 def backend_summary(run_folders: List[str], sequential_folder: Optional[str]) -> dict:
@@ -14,17 +14,44 @@ def backend_summary(run_folders: List[str], sequential_folder: Optional[str]) ->
                "median": {metric: median([run[metric] for run in threaded]) for metric in METRICS},
                "ate_se3_range": _range([run["ate_se3"] for run in threaded]),
                "sequential": read_run(sequential_folder) if sequential_folder else None}
-    # Features and tracking from every frame of the threaded runs; local mapping per keyframe from the
-    # sequential run: the threaded runs map on their own thread and record only the mean (stats.json).
+    # Per-frame stages from every frame of the threaded runs; per-keyframe and loop stages from the
+    # sequential run: the threaded runs map and close loops on their own threads (stats.json has
+    # only local mapping's mean of them).
     samples: Dict[str, List[float]] = {name: [] for name, _ in STAGES}
     for folder in run_folders:
         for name, values in stage_samples(folder).items():
-            if name != "local_mapping":
+            if name not in KEYFRAME_STAGES:
                 samples[name].extend(values)
     if sequential_folder:
-        samples["local_mapping"] = stage_samples(sequential_folder)["local_mapping"]
+        sequential_samples = stage_samples(sequential_folder)
+        for name in KEYFRAME_STAGES:
+            samples[name] = sequential_samples[name]
     summary["timing_ms"] = {name: timing_summary(values) for name, values in samples.items()}
     return summary
+
+
+KITTI_T_REL_TARGET = 1.0  # percent, on KITTI's 100-800 m windows (issue 24)
+
+
+def kitti_target_met(windows, summary: dict) -> Optional[bool]:
+    """On KITTI's 100-800 m windows: whether t_rel is under the target for the threaded runs' median
+    and the sequential run (False when either could not be computed); None on other windows."""
+    if list(windows) != [100, 800]:
+        return None
+    values = [summary["median"]["t_rel"]] + ([summary["sequential"]["t_rel"]] if summary["sequential"] else [])
+    return all(v is not None and v < KITTI_T_REL_TARGET for v in values)
+
+
+def run_time_totals(sequences: List[dict]) -> Dict[str, tuple]:
+    """Per backend: (runs with a recorded time, their summed wall time in s)."""
+    totals: Dict[str, tuple] = {}
+    for seq in sequences:
+        for backend, summary in seq.get("backends", {}).items():
+            runs = summary["threaded_runs"] + ([summary["sequential"]] if summary["sequential"] else [])
+            times = [run["run_wall_s"] for run in runs if run.get("run_wall_s") is not None]
+            count, seconds = totals.get(backend, (0, 0.0))
+            totals[backend] = (count + len(times), seconds + sum(times))
+    return totals
 
 
 def _range(values):
@@ -121,21 +148,34 @@ def render_markdown(report: dict, out_dir: str) -> str:
               "KITTI's sub-sequence estimator on every sequence over the windows shown: unless the suite line "
               "names its own, KITTI's 100-800 m for driving sequences and 20x smaller (5-40 m) for the indoor "
               "ones, so both land on one axis.", "",
-              "| sequence | backend | windows [m] | segments | t_rel [%] | r_rel [deg/100 m] |", "|---|---|---|---|---|---|"]
+              f"On KITTI's own windows (100-800 m) the last columns check the target t_rel < {KITTI_T_REL_TARGET:g} % "
+              "(ORB-SLAM2 stereo's level on KITTI) for the median of the threaded runs and for the sequential run.", "",
+              "| sequence | backend | windows [m] | segments | t_rel [%] | r_rel [deg/100 m] | sequential t_rel [%] | "
+              f"t_rel < {KITTI_T_REL_TARGET:g} % |", "|---|---|---|---|---|---|---|---|"]
     for seq in sequences:
         if seq["status"] != "ok":
             continue
         for backend, summary in seq["backends"].items():
             runs = summary["threaded_runs"]
             segments = runs[0]["kitti_segments"] if runs else None
+            sequential = summary["sequential"]
+            target = kitti_target_met(seq["windows"], summary)
             lines.append(f"| {seq['name']} | {backend} | {seq['windows'][0]:g}-{seq['windows'][1]:g} | "
                          f"{segments if segments is not None else 'n/a'} | {format_number(summary['median']['t_rel'])} | "
-                         f"{format_number(summary['median']['r_rel'])} |")
+                         f"{format_number(summary['median']['r_rel'])} | "
+                         f"{format_number(sequential['t_rel']) if sequential else 'n/a'} | "
+                         f"{'' if target is None else ('yes' if target else 'NO')} |")
     lines += ["", "## Per-stage timing [ms]", "",
-              "From `stats.json`: features (extraction of both images and stereo matching) and tracking per frame, "
-              "all frames of the threaded runs pooled; local mapping per keyframe of the sequential run (the "
-              "threaded runs map on their own thread and record only a mean).", "",
-              "| sequence | backend | stage | samples | mean | p50 | p90 | p99 | max |", "|---|---|---|---|---|---|---|---|---|"]
+              "From `stats.json`. Per frame, all frames of the threaded runs pooled: the stereo pair's features "
+              "and their parts (the host backends time the left extraction, the right extraction and stereo "
+              "matching apart; the Cuda backend runs a pair as one device submission, so only its total is "
+              "timed), and tracking. Per keyframe, of the sequential run (the threaded runs map and close loops "
+              "on their own threads): local mapping, loop closing and its detection; per verified loop candidate "
+              "of the sequential run: verification (rejected) or verification and correction with the global BA "
+              "(a closed loop). A stage with no samples is left out.", "",
+              "| stage | what it times |", "|---|---|"]
+    lines += [f"| {stage} | {meaning} |" for stage, meaning in STAGES]
+    lines += ["", "| sequence | backend | stage | samples | mean | p50 | p90 | p99 | max |", "|---|---|---|---|---|---|---|---|---|"]
     for seq in sequences:
         if seq["status"] != "ok":
             continue
@@ -143,10 +183,17 @@ def render_markdown(report: dict, out_dir: str) -> str:
             for stage, _ in STAGES:
                 t = summary["timing_ms"][stage]
                 if t is None:
-                    lines.append(f"| {seq['name']} | {backend} | {stage} | 0 | | | | | |")
                     continue
                 lines.append(f"| {seq['name']} | {backend} | {stage} | {t['count']} | {t['mean']:.2f} | {t['p50']:.2f} | "
                              f"{t['p90']:.2f} | {t['p99']:.2f} | {t['max']:.2f} |")
+    totals = run_time_totals(sequences)
+    if totals:
+        lines += ["", "## Run time", "",
+                  "Wall time of each backend's runs summed over the suite (`orbgpu-slam` and both `orbgpu-eval` "
+                  "calls, from each run's `finished.json`; rendering the sequences and the figures not included; "
+                  "runs finished by an earlier invocation count with their own time).", "",
+                  "| backend | runs | wall time [min] |", "|---|---|---|"]
+        lines += [f"| {backend} | {count} | {seconds / 60:.1f} |" for backend, (count, seconds) in totals.items()]
     figures = [seq for seq in sequences if seq.get("figures")]
     if figures:
         lines += ["", "## Figures", ""]

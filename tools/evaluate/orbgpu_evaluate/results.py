@@ -4,7 +4,27 @@ import json
 import os
 from typing import Dict, List, Optional
 
-STAGES = (("features", "features_ms"), ("tracking", "tracking_ms"), ("local_mapping", "local_mapping_ms"))
+# The per-stage timing table's rows: (name, what it times). Per frame of the threaded runs: the
+# stereo pair's features and their parts (host backends only: the Cuda backend extracts a pair as
+# one device submission and records only its total), and tracking. Per keyframe of the sequential
+# run (the threaded runs map and close loops on their own threads): local mapping, and loop closing
+# with its detection; per verified loop candidate of the sequential run: the verification of a
+# rejected one, and verification plus correction (essential graph and global BA) of a closed loop.
+STAGES = (("features", "stereo pair: extraction of both images and stereo matching, per frame"),
+          ("extraction_left", "extraction mono (left image), per frame"),
+          ("extraction_right", "extraction stereo (right image), per frame"),
+          ("stereo_matching", "stereo matching, per frame"),
+          ("tracking", "tracking, per frame"),
+          ("local_mapping", "local mapping, per keyframe (sequential run)"),
+          ("loop_closing", "loop closing: detection, verification and correction, per keyframe (sequential run)"),
+          ("loop_detection", "loop detection (database query, consistency check), per keyframe (sequential run)"),
+          ("loop_verification", "loop verification of a rejected candidate, per candidate (sequential run)"),
+          ("loop_correction", "verification and correction of a closed loop, global BA included, per loop "
+                              "(sequential run)"))
+FRAME_STAGES = (("features", "features_ms"), ("extraction_left", "left_extraction_ms"),
+                ("extraction_right", "right_extraction_ms"), ("stereo_matching", "stereo_matching_ms"),
+                ("tracking", "tracking_ms"))
+KEYFRAME_STAGES = ("local_mapping", "loop_closing", "loop_detection", "loop_verification", "loop_correction")
 METRICS = ("ate_se3", "ate_sim3", "sim3_scale", "rpe_trans", "rpe_rot_deg", "t_rel", "r_rel", "fps", "tracked")
 
 
@@ -26,7 +46,9 @@ def read_run(folder: str) -> dict:
     summary = stats.get("summary", {})
     run = {"folder": folder, "frames": summary.get("frames"), "tracked": summary.get("tracked"),
            "lost": summary.get("lost"), "keyframes": summary.get("keyframes"), "fps": summary.get("mean_fps"),
-           "wall_s": summary.get("wall_s")}
+           "wall_s": summary.get("wall_s"),
+           # orbgpu-slam and both evaluations, as orbgpu-evaluate timed them (finished.json)
+           "run_wall_s": (_load_json(os.path.join(folder, "finished.json")) or {}).get("wall_s")}
     for align in ("se3", "sim3"):
         report = _load_json(os.path.join(folder, f"eval-{align}.json"))
         estimate = report["estimates"][0] if report else None
@@ -44,20 +66,35 @@ def read_run(folder: str) -> dict:
 
 
 def stage_samples(folder: str) -> Dict[str, List[float]]:
-    """Per-frame stage times of a run: features and tracking for every processed frame, local mapping
-    for the frames that mapped a keyframe (non-zero time)."""
+    """A run's stage times (STAGES) from its stats.json. Per processed frame: the FRAME_STAGES
+    that stats.json holds a number for (null: not timed on that backend). Per keyframe: local mapping
+    where it took time (non-zero: the sequential run's), loop closing where the run closed loops and
+    timed it (stats.json of orbgpu-slam before the timing have no loop_closing_ms), its detection (the
+    keyframe's time less its candidates' verification and correction); per event of stats.json's
+    loops: verification (rejected) or correction (accepted)."""
     stats = _load_json(os.path.join(folder, "stats.json")) or {}
     samples = {name: [] for name, _ in STAGES}
+    loops = stats.get("loops", [])
+    loop_closing = bool(stats.get("summary", {}).get("loop_closing"))
+    processed = 0  # SlamSystem's frame number: the processed (not skipped) frames, in order
     for frame in stats.get("frames", []):
         if frame.get("state") == "skipped":
             continue
-        for name, key in STAGES:
+        for name, key in FRAME_STAGES:
             value = frame.get(key)
-            if value is None:
-                continue
-            if name == "local_mapping" and not value > 0:
-                continue
-            samples[name].append(float(value))
+            if value is not None:
+                samples[name].append(float(value))
+        mapping = frame.get("local_mapping_ms")
+        if mapping is not None and mapping > 0:
+            samples["local_mapping"].append(float(mapping))
+        closing = frame.get("loop_closing_ms")
+        if loop_closing and frame.get("keyframe") and closing is not None and closing > 0:
+            samples["loop_closing"].append(float(closing))
+            verified = sum(float(e["ms"]) for e in loops if e["frame"] == processed)
+            samples["loop_detection"].append(float(closing) - verified)
+        processed += 1
+    for event in loops:
+        samples["loop_correction" if event.get("accepted") else "loop_verification"].append(float(event["ms"]))
     return samples
 
 
