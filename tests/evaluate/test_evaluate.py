@@ -1,7 +1,7 @@
 """orbgpu-evaluate: suite files, resuming, the report against orbgpu-eval, the --quick suite.
 
-Usage: test_evaluate.py CASE BIN_DIR WORK_DIR (CASE: suite_parsing, kitti_ground_truth, kitti_target, resume,
-report_matches_eval, quick). BIN_DIR holds orbgpu-evaluate and the tools it drives; its modules are
+Usage: test_evaluate.py CASE BIN_DIR WORK_DIR (CASE: suite_parsing, kitti_ground_truth, kitti_target,
+stage_samples, resume, report_matches_eval, quick). BIN_DIR holds orbgpu-evaluate and the tools it drives; its modules are
 imported from BIN_DIR/../share/orbgpu/evaluate."""
 
 import json
@@ -196,6 +196,34 @@ class KittiTarget(unittest.TestCase):
         self.assertFalse(report.kitti_target_met((100.0, 800.0), summary(None, 0.5)))  # shorter than 100 m
         self.assertTrue(report.kitti_target_met([100, 800], summary(0.5, "none")))
         self.assertIsNone(report.kitti_target_met((5.0, 40.0), summary(0.5, 0.5)))
+
+
+class StageSamples(unittest.TestCase):
+    def test_loop_stages_pair_events_with_processed_frames(self):
+        """A loop event names SlamSystem's frame number, which counts processed frames only: with a
+        skipped frame before it, the event belongs to the next stats.json index."""
+        def frame(index, keyframe, closing, left=1.0):
+            return {"index": index, "state": "ok", "keyframe": keyframe, "features_ms": 5.0, "left_extraction_ms": left,
+                    "right_extraction_ms": 1.5, "stereo_matching_ms": 0.5, "tracking_ms": 2.0,
+                    "local_mapping_ms": 3.0 if keyframe else 0.0, "loop_closing_ms": closing}
+        frames = [frame(0, True, 0.5), {"index": 1, "state": "skipped", "reason": "unreadable"},
+                  frame(2, False, 0.0, left=None), frame(3, True, 40.0), frame(4, True, 9.0)]
+        loops = [{"frame": 2, "ms": 30.0, "accepted": False}, {"frame": 2, "ms": 6.0, "accepted": True},
+                 {"frame": 3, "ms": 7.0, "accepted": False}]
+        folder = fresh_dir("stage_samples")
+        write(os.path.join(folder, "stats.json"),
+              json.dumps({"frames": frames, "loops": loops, "summary": {"loop_closing": True}}))
+        samples = results.stage_samples(folder)
+        self.assertEqual(samples["features"], [5.0] * 4)
+        self.assertEqual(samples["extraction_left"], [1.0, 1.0, 1.0])  # null: not timed
+        self.assertEqual(samples["local_mapping"], [3.0] * 3)
+        self.assertEqual(samples["loop_closing"], [0.5, 40.0, 9.0])
+        self.assertEqual(samples["loop_detection"], [0.5, 40.0 - 36.0, 9.0 - 7.0])
+        self.assertEqual(samples["loop_verification"], [30.0, 7.0])
+        self.assertEqual(samples["loop_correction"], [6.0])
+        write(os.path.join(folder, "stats.json"),
+              json.dumps({"frames": frames, "loops": [], "summary": {"loop_closing": False}}))
+        self.assertEqual(results.stage_samples(folder)["loop_closing"], [])
 
 
 class Resume(unittest.TestCase):
@@ -418,6 +446,7 @@ class Quick(unittest.TestCase):
 
 if __name__ == "__main__":
     classes = {"suite_parsing": SuiteParsing, "kitti_ground_truth": KittiGroundTruth, "kitti_target": KittiTarget,
+               "stage_samples": StageSamples,
                "resume": Resume,
                "report_matches_eval": ReportMatchesEval, "quick": Quick}
     os.makedirs(WORK_DIR, exist_ok=True)
