@@ -116,6 +116,11 @@ void LoopCloser::run() {
   }
 }
 
+void LoopCloser::record_descriptor_error(const std::string& what) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (stats_.retriever.descriptor_errors++ == 0) stats_.retriever.first_descriptor_error = what;
+}
+
 std::vector<float> LoopCloser::describe(KeyFrame* kf) {
   cv::Mat image;
   {
@@ -124,7 +129,15 @@ std::vector<float> LoopCloser::describe(KeyFrame* kf) {
     kf->place_image.release();
   }
   if (image.empty()) return {};
-  std::vector<float> descriptor = descriptor_->describe(image);
+  std::vector<float> descriptor;
+  try {
+    descriptor = descriptor_->describe(image);
+  } catch (const std::exception& e) {
+    // A failing network (a device error, say) must not end the closer's thread and the process:
+    // the keyframe goes without a descriptor, and the failure is reported in the stats.
+    record_descriptor_error(e.what());
+    return {};
+  }
   double norm2 = 0.0;
   for (const float v : descriptor) norm2 += static_cast<double>(v) * v;
   // A zero (or non-finite) network output has no direction to compare.
@@ -165,7 +178,13 @@ std::vector<place::KeyframeId> LoopCloser::retriever_candidates(const KeyFrame& 
 std::vector<place::KeyframeId> LoopCloser::relocalization_candidates(const Frame& frame) {
   std::vector<place::KeyframeId> out;
   if (!frame_descriptor_ || !retriever_ || frame.left_image.empty() || retriever_->size() == 0) return out;
-  const std::vector<float> d = frame_descriptor_->describe(frame.left_image);
+  std::vector<float> d;
+  try {
+    d = frame_descriptor_->describe(frame.left_image);
+  } catch (const std::exception& e) {
+    record_descriptor_error(e.what());
+    return out;  // BoW's candidates only
+  }
   double norm2 = 0.0;
   for (const float v : d) norm2 += static_cast<double>(v) * v;
   if (std::isfinite(norm2) && std::fabs(std::sqrt(norm2) - 1.0) <= 1e-3)

@@ -6,6 +6,8 @@
 // verification chain accepts the loop.
 #include <memory>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -131,13 +133,30 @@ std::unique_ptr<vpr::GlobalDescriptor> tiny_descriptor() {
                                      vpr::DescriptorBackend::Cpu);
 }
 
+// The tiny network, except that every call from the `fail_from`-th on throws (a device error, say).
+class FailingDescriptor : public vpr::GlobalDescriptor {
+ public:
+  explicit FailingDescriptor(int fail_from) : inner_(tiny_descriptor()), fail_from_(fail_from) {}
+  std::vector<float> describe(const cv::Mat& gray) override {
+    if (++calls_ >= fail_from_) throw std::runtime_error("device lost (call " + std::to_string(calls_) + ")");
+    return inner_->describe(gray);
+  }
+  int dimension() const override { return inner_->dimension(); }
+  std::string name() const override { return inner_->name(); }
+
+ private:
+  std::unique_ptr<vpr::GlobalDescriptor> inner_;
+  int fail_from_;
+  int calls_ = 0;
+};
+
 struct Outcome {
   LoopClosingStats stats;
   std::vector<Rigid3> poses;
 };
 
 // Feeds every keyframe to a sequential loop closer, in id order.
-Outcome close_loops(CnnLoopScene& s) {
+Outcome close_loops(CnnLoopScene& s, std::unique_ptr<vpr::GlobalDescriptor> descriptor = tiny_descriptor()) {
   SlamConfig config;
   config.sequential = true;
   LocalMapper mapper(s.map, false);
@@ -146,7 +165,7 @@ Outcome close_loops(CnnLoopScene& s) {
   for (KeyFrame* kf : s.keyframes) relocalizer.add(*kf);
   Outcome out;
   {
-    LoopCloser closer(s.map, mapper, tracker, relocalizer, false, false, LoopClosingParams{}, tiny_descriptor());
+    LoopCloser closer(s.map, mapper, tracker, relocalizer, false, false, LoopClosingParams{}, std::move(descriptor));
     EXPECT_TRUE(closer.uses_images());
     for (KeyFrame* kf : s.keyframes) {
       closer.insert(kf);
@@ -186,6 +205,21 @@ TEST(CnnLoopClosing, TheRetrieverFindsTheOldGroupAndVerificationAcceptsTheLoop) 
     EXPECT_FALSE(kf->global_descriptor.empty());
     EXPECT_TRUE(kf->place_image.empty()) << "the image is released once described";
   }
+}
+
+TEST(CnnLoopClosing, AThrowingDescriptorIsReportedAndTheRunGoesOn) {
+  CnnLoopScene s;
+  build(s, 11);
+  constexpr int kFailFrom = 4;
+  const Outcome o = close_loops(s, std::make_unique<FailingDescriptor>(kFailFrom));
+  const RetrieverStats& r = o.stats.retriever;
+  const int failed = static_cast<int>(s.keyframes.size()) - (kFailFrom - 1);
+  EXPECT_EQ(r.descriptor_errors, failed);
+  EXPECT_EQ(r.first_descriptor_error, "device lost (call 4)");
+  EXPECT_EQ(r.without_descriptor, failed) << "a failed keyframe has no descriptor";
+  EXPECT_EQ(o.stats.accepted, 0) << "no keyframe after the failure is a query";
+  for (std::size_t k = kFailFrom - 1; k < s.keyframes.size(); ++k)
+    EXPECT_TRUE(s.keyframes[k]->global_descriptor.empty()) << "keyframe " << k;
 }
 
 TEST(CnnLoopClosing, TheLastDeltaKeyframesAreNeverCandidatesAndTheGateJudgesByEarlierScores) {

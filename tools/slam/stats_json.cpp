@@ -93,6 +93,11 @@ void write_stats_json(const std::filesystem::path& file, const SlamOptions& opti
       p["top_k"] = r.top_k;
       p["keyframes_described"] = r.described;
       p["keyframes_without_descriptor"] = r.without_descriptor;
+      p["descriptor_errors"] = r.descriptor_errors;
+      if (r.descriptor_errors > 0)
+        p["first_descriptor_error"] = r.first_descriptor_error;
+      else
+        p["first_descriptor_error"] = nullptr;
       p["descriptor_ms_per_keyframe"] = r.described > 0 ? r.descriptor_ms / r.described : 0.0;
       double low = 0, high = 0, sum = 0;
       std::size_t judged = 0;

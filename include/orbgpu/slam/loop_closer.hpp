@@ -85,6 +85,8 @@ struct RetrieverStats {
   int described = 0;        // keyframes whose descriptor was computed
   double descriptor_ms = 0; // their total wall clock
   int without_descriptor = 0;  // keyframes without an image (from a map file) or with a zero descriptor
+  int descriptor_errors = 0;   // descriptors that threw (counted in without_descriptor too); the run goes on with BoW's
+  std::string first_descriptor_error;  // what the first of them said
   int survivors = 0;        // summed over the queries
   int candidates = 0;       // survivors passed on (neither culled nor covisible), summed
   int accepted = 0;         // loops accepted at a retriever candidate
@@ -152,6 +154,7 @@ class LoopCloser {
   // The keyframe's descriptor from its place_image (released), computed without the map's lock;
   // empty when it has no image or the network gave a zero vector.
   std::vector<float> describe(KeyFrame* kf);
+  void record_descriptor_error(const std::string& what);
   // The retriever's candidates for `kf` (under the map's lock); records the query.
   std::vector<place::KeyframeId> retriever_candidates(const KeyFrame& kf, std::vector<float> descriptor,
                                                       double descriptor_ms);
