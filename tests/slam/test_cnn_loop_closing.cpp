@@ -21,6 +21,7 @@
 #include "orbgpu/slam/relocalizer.hpp"
 #include "orbgpu/slam/tracker.hpp"
 #include "orbgpu/vpr/network.hpp"
+#include "observed_keyframe.hpp"
 #include "slam_test_support.hpp"
 #include "tiny_vpr_model.hpp"
 
@@ -70,20 +71,7 @@ void build(CnnLoopScene& s, unsigned seed) {
   std::vector<MapPoint*> current_points;
   const auto add_keyframe = [&](const Rigid3& T_true, const Rigid3& T_estimate, const std::vector<testing::ObservedPoint>& pts,
                                 std::vector<MapPoint*>& map_points, const Rigid3& world_of_points, std::uint32_t image) {
-    std::vector<int> index_of;
-    const auto id = static_cast<std::int64_t>(s.map.all_keyframes().size());
-    Frame f(static_cast<std::uint64_t>(id), id, s.ctx, testing::observe(pts, T_true, *s.ctx, 0.3, rng, index_of, 6.0));
-    f.T_cw = T_estimate;
-    KeyFrame* kf = s.map.create_keyframe(f);
-    kf->is_root = kf->id == 0;
-    if (kf->id > 0) kf->parent = s.map.all_keyframes().front().get();
-    if (map_points.empty())
-      for (const auto& o : pts) map_points.push_back(s.map.create_point(world_of_points * o.position, kf, o.descriptor));
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      if (index_of[i] < 0) continue;
-      map_points[i]->add_observation(kf, index_of[i]);
-      kf->add_point(map_points[i], index_of[i]);
-    }
+    KeyFrame* kf = testing::add_observed_keyframe(s.map, s.ctx, rng, T_true, T_estimate, pts, map_points, world_of_points);
     kf->place_image = blocks_image(image, rng);
     s.keyframes.push_back(kf);
   };

@@ -13,6 +13,7 @@
 #include "orbgpu/place/vocabulary.hpp"
 #include "orbgpu/slam/map.hpp"
 #include "orbgpu/slam/relocalizer.hpp"
+#include "observed_keyframe.hpp"
 #include "slam_test_support.hpp"
 
 namespace orbgpu::slam {
@@ -51,21 +52,7 @@ void build(LoopScene& s, unsigned seed, bool scrambled) {
 
   const auto add_keyframe = [&](const Rigid3& T_true, const Rigid3& T_estimate, const std::vector<testing::ObservedPoint>& pts,
                                 std::vector<MapPoint*>& map_points, const Rigid3& world_of_points, std::vector<KeyFrame*>& out) {
-    std::vector<int> index_of;
-    Frame f(s.map.all_keyframes().size(), static_cast<std::int64_t>(s.map.all_keyframes().size()), s.ctx,
-            testing::observe(pts, T_true, *s.ctx, 0.3, rng, index_of, 6.0));
-    f.T_cw = T_estimate;
-    KeyFrame* kf = s.map.create_keyframe(f);
-    kf->is_root = kf->id == 0;
-    if (kf->id > 0) kf->parent = s.map.all_keyframes().front().get();
-    if (map_points.empty())
-      for (const auto& o : pts) map_points.push_back(s.map.create_point(world_of_points * o.position, kf, o.descriptor));
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      if (index_of[i] < 0) continue;
-      map_points[i]->add_observation(kf, index_of[i]);
-      kf->add_point(map_points[i], index_of[i]);
-    }
-    out.push_back(kf);
+    out.push_back(testing::add_observed_keyframe(s.map, s.ctx, rng, T_true, T_estimate, pts, map_points, world_of_points));
   };
   for (int k = 0; k < 3; ++k) {
     const Rigid3 T{so3_exp({0, 0.02 * k, 0}), {-0.2 * k, 0, 0}};
