@@ -1,5 +1,5 @@
 #pragma once
-// One keyframe of a loop-closing test scene: a camera truly at `T_true` (believed at
+// Loop-closing test scenes. add_observed_keyframe: one keyframe, a camera truly at `T_true` (believed at
 // `T_estimate`) observing `points`, added to `map` with its observations. `map_points[i]` is point
 // i's map point; when empty, the points are created first, at `world_of_points * position`.
 #include <cstdint>
@@ -35,6 +35,21 @@ inline KeyFrame* add_observed_keyframe(Map& map, const std::shared_ptr<const Fra
     kf->add_point(map_points[i], index_of[i]);
   }
   return kf;
+}
+
+// Registers every keyframe's points (normal and depth range updated first; a point seen
+// by several keyframes is registered each time, which the map allows) and then the keyframes
+// with their covisibility connections: the map as local mapping would have left it.
+inline void register_scene(Map& map, const FrameContext& ctx) {
+  for (const auto& kf : map.all_keyframes())
+    for (MapPoint* p : kf->valid_points()) {
+      p->update_normal_and_depth(ctx.scales);
+      map.add(p);
+    }
+  for (const auto& kf : map.all_keyframes()) {
+    kf->update_connections();
+    map.add(kf.get());
+  }
 }
 
 }  // namespace orbgpu::slam::testing

@@ -98,15 +98,7 @@ void build(CnnLoopScene& s, unsigned seed) {
     s.current_true.push_back(T);
     add_keyframe(T, T * kDrift.inverse(), seen_again, current_points, kDrift, kPlaceA);
   }
-  for (const auto& kf : s.map.all_keyframes())
-    for (MapPoint* p : kf->valid_points()) {
-      p->update_normal_and_depth(s.ctx->scales);
-      s.map.add(p);
-    }
-  for (const auto& kf : s.map.all_keyframes()) {
-    kf->update_connections();
-    s.map.add(kf.get());
-  }
+  testing::register_scene(s.map, *s.ctx);
   std::vector<cv::Mat> descriptors;
   for (const auto& o : place_a) descriptors.push_back(o.descriptor);
   place::TrainingParams params;

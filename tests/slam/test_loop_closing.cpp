@@ -63,15 +63,7 @@ void build(LoopScene& s, unsigned seed, bool scrambled) {
     s.current_true.push_back(T);
     add_keyframe(T, T * kDrift.inverse(), seen_now, s.current_points, kDrift, s.current_kfs);
   }
-  for (const auto& kf : s.map.all_keyframes())
-    for (MapPoint* p : kf->valid_points()) {
-      p->update_normal_and_depth(s.ctx->scales);
-      s.map.add(p);
-    }
-  for (const auto& kf : s.map.all_keyframes()) {
-    kf->update_connections();
-    s.map.add(kf.get());
-  }
+  testing::register_scene(s.map, *s.ctx);
   std::vector<cv::Mat> images;
   for (const auto& o : s.obs) images.push_back(o.descriptor);
   place::TrainingParams params;
