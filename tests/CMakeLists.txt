@@ -41,6 +41,7 @@ endif()
 add_executable(orbgpu_tests
   test_golden.cpp
   test_bad_input.cpp
+  test_extraction_times.cpp
   test_scale_tables.cpp
   test_spec_vectors.cpp
   test_dump.cpp)

@@ -9,6 +9,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "orbgpu/extraction_times.hpp"
 #include "orbgpu/extractor_config.hpp"
 #include "orbgpu/features.hpp"
 #include "orbgpu/scale_tables.hpp"
@@ -54,6 +55,13 @@ class Extractor {
   // std::invalid_argument for images of unequal size or a bad calibration.
   StereoFeatures extract_stereo(const cv::Mat& left, const cv::Mat& right,
                                 const StereoCalibration& calibration);
+
+  // The same two calls, returning the same features; `times` receives where this call's time
+  // went (orbgpu/extraction_times.hpp). When the call throws, `times` is left empty.
+  StereoFeatures extract_stereo(const cv::Mat& left, const cv::Mat& right, LappingArea left_lapping,
+                                LappingArea right_lapping, ExtractionTimes& times);
+  StereoFeatures extract_stereo(const cv::Mat& left, const cv::Mat& right,
+                                const StereoCalibration& calibration, ExtractionTimes& times);
 
   // The pyramid of image `image` (0 = left, 1 = right) of the last stereo extraction.
   std::vector<cv::Mat> stereo_pyramid(int image) const;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <stdexcept>
 
 #include "../cpu_reference/reference_primitives.hpp"
@@ -62,13 +63,52 @@ StereoFeatures Extractor::extract_stereo(const cv::Mat& left, const cv::Mat& rig
                                          LappingArea left_lapping, LappingArea right_lapping) {
   check_input_image(left, "left image");
   check_input_image(right, "right image");
-  return impl_->extract_stereo(left, right, left_lapping, right_lapping);
+  return impl_->extract_stereo(left, right, left_lapping, right_lapping, nullptr);
 }
 
 StereoFeatures Extractor::extract_stereo(const cv::Mat& left, const cv::Mat& right,
                                          const StereoCalibration& calibration) {
   check_stereo_input(left, right, calibration);
-  return impl_->extract_stereo(left, right, calibration);
+  return impl_->extract_stereo(left, right, calibration, nullptr);
+}
+
+namespace {
+
+// Resets `times`, runs `call` (which sets the parts), then sets the total; when `call` throws,
+// `times` is left reset rather than holding the parts of a call that did not finish.
+template <class Call>
+StereoFeatures timed_call(ExtractionTimes& times, Call&& call) {
+  using Clock = std::chrono::steady_clock;
+  times = ExtractionTimes{};
+  const auto start = Clock::now();
+  try {
+    StereoFeatures out = call();
+    times.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    return out;
+  } catch (...) {
+    times = ExtractionTimes{};
+    throw;
+  }
+}
+
+}  // namespace
+
+StereoFeatures Extractor::extract_stereo(const cv::Mat& left, const cv::Mat& right,
+                                         LappingArea left_lapping, LappingArea right_lapping,
+                                         ExtractionTimes& times) {
+  return timed_call(times, [&] {
+    check_input_image(left, "left image");
+    check_input_image(right, "right image");
+    return impl_->extract_stereo(left, right, left_lapping, right_lapping, &times);
+  });
+}
+
+StereoFeatures Extractor::extract_stereo(const cv::Mat& left, const cv::Mat& right,
+                                         const StereoCalibration& calibration, ExtractionTimes& times) {
+  return timed_call(times, [&] {
+    check_stereo_input(left, right, calibration);
+    return impl_->extract_stereo(left, right, calibration, &times);
+  });
 }
 
 std::vector<cv::Mat> Extractor::pyramid() const { return impl_->pyramid(); }

@@ -1,5 +1,6 @@
 #include "host_pipeline.hpp"
 
+#include <chrono>
 #include <optional>
 #include <stdexcept>
 
@@ -18,6 +19,18 @@ constexpr int kPad = arith::kEdgeThreshold;
 arith::OffsetRounding to_arith(DescriptorRounding r) {
   return r == DescriptorRounding::Fused ? arith::OffsetRounding::Fused
                                         : arith::OffsetRounding::Separate;
+}
+
+// Runs `stage` and, with non-null times, stores its duration in `part`; without times it does
+// not read the clock.
+template <class Stage>
+auto run_timed(ExtractionTimes* times, std::optional<double> ExtractionTimes::*part, Stage&& stage) {
+  using Clock = std::chrono::steady_clock;
+  if (!times) return stage();
+  const auto start = Clock::now();
+  auto result = stage();
+  times->*part = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  return result;
 }
 
 }  // namespace
@@ -47,27 +60,32 @@ Features HostPipeline::extract(const cv::Mat& gray, LappingArea lapping) {
 }
 
 StereoFeatures HostPipeline::extract_stereo(const cv::Mat& left, const cv::Mat& right,
-                                            LappingArea left_lapping, LappingArea right_lapping) {
+                                            LappingArea left_lapping, LappingArea right_lapping,
+                                            ExtractionTimes* times) {
   const ExclusiveUse::Scope in_use(in_use_);
-  return extract_pair(left, right, left_lapping, right_lapping);
+  return extract_pair(left, right, left_lapping, right_lapping, times);
 }
 
 StereoFeatures HostPipeline::extract_pair(const cv::Mat& left, const cv::Mat& right,
-                                          LappingArea left_lapping, LappingArea right_lapping) {
+                                          LappingArea left_lapping, LappingArea right_lapping,
+                                          ExtractionTimes* times) {
   StereoFeatures out;
-  out.right = extract_one(right, right_lapping);
+  out.right = run_timed(times, &ExtractionTimes::right_ms, [&] { return extract_one(right, right_lapping); });
   padded_.swap(right_padded_);
   levels_.swap(right_levels_);
-  out.left = extract_one(left, left_lapping);  // last, so pyramid() shows the left image
+  // Last, so pyramid() shows the left image.
+  out.left = run_timed(times, &ExtractionTimes::left_ms, [&] { return extract_one(left, left_lapping); });
   return out;
 }
 
 StereoFeatures HostPipeline::extract_stereo(const cv::Mat& left, const cv::Mat& right,
-                                            const StereoCalibration& calibration) {
+                                            const StereoCalibration& calibration,
+                                            ExtractionTimes* times) {
   const ExclusiveUse::Scope in_use(in_use_);
-  StereoFeatures out = extract_pair(left, right, LappingArea{0, 0}, LappingArea{0, 0});
-  out.matches = match_stereo(out.left, out.right, levels_, right_levels_, scales_, calibration,
-                             matcher_);
+  StereoFeatures out = extract_pair(left, right, LappingArea{0, 0}, LappingArea{0, 0}, times);
+  out.matches = run_timed(times, &ExtractionTimes::stereo_matching_ms, [&] {
+    return match_stereo(out.left, out.right, levels_, right_levels_, scales_, calibration, matcher_);
+  });
   return out;
 }
 

@@ -19,9 +19,11 @@ class HostPipeline final : public BackendImpl {
 
   Features extract(const cv::Mat& gray, LappingArea lapping) override;
   StereoFeatures extract_stereo(const cv::Mat& left, const cv::Mat& right,
-                                LappingArea left_lapping, LappingArea right_lapping) override;
+                                LappingArea left_lapping, LappingArea right_lapping,
+                                ExtractionTimes* times) override;
   StereoFeatures extract_stereo(const cv::Mat& left, const cv::Mat& right,
-                                const StereoCalibration& calibration) override;
+                                const StereoCalibration& calibration,
+                                ExtractionTimes* times) override;
   std::vector<cv::Mat> pyramid() const override;
   std::vector<cv::Mat> stereo_pyramid(int image) const override;
   // The calls above throw std::logic_error while another thread is inside one of them
@@ -31,7 +33,7 @@ class HostPipeline final : public BackendImpl {
  private:
   Features extract_one(const cv::Mat& gray, LappingArea lapping);
   StereoFeatures extract_pair(const cv::Mat& left, const cv::Mat& right, LappingArea left_lapping,
-                              LappingArea right_lapping);
+                              LappingArea right_lapping, ExtractionTimes* times);
   void build_pyramid(const cv::Mat& image);
   std::vector<cv::KeyPoint> detect_and_distribute(int level) const;
   void compute_descriptors(int level, const std::vector<cv::KeyPoint>& keypoints,

@@ -16,13 +16,16 @@ class CudaBackend final : public BackendImpl {
     const ExclusiveUse::Scope hold(in_use_);
     return ex_.extract(gray, lapping);
   }
+  // One device submission extracts both images (and matches them): the parts of `times` do
+  // not exist apart and stay unset; Extractor times the whole call.
   StereoFeatures extract_stereo(const cv::Mat& left, const cv::Mat& right, LappingArea l,
-                                LappingArea r) override {
+                                LappingArea r, ExtractionTimes* /*times*/) override {
     const ExclusiveUse::Scope hold(in_use_);
     return ex_.extract_stereo(left, right, l, r);
   }
   StereoFeatures extract_stereo(const cv::Mat& left, const cv::Mat& right,
-                                const StereoCalibration& calibration) override {
+                                const StereoCalibration& calibration,
+                                ExtractionTimes* /*times*/) override {
     const ExclusiveUse::Scope hold(in_use_);
     return ex_.extract_stereo(left, right, calibration);
   }

@@ -8,6 +8,7 @@
 #include "cuda_test_support.hpp"
 #include "support/golden.hpp"
 #include "orbgpu/cuda_extractor.hpp"
+#include "orbgpu/stereo_dump.hpp"
 
 namespace orbgpu::test {
 namespace {
@@ -31,6 +32,24 @@ TEST(CudaApi, StereoPairEqualsTwoReferenceExtractions) {
   const StereoFeatures s = gpu.extract_stereo(l, r);
   EXPECT_EQ(first_difference(reference_dump(l, {}), dump_of(s.left, l.size())), "");
   EXPECT_EQ(first_difference(reference_dump(r, {}), dump_of(s.right, r.size())), "");
+}
+
+// One device submission extracts and matches the pair: the Cuda backend reports the call's
+// total only, never invented parts, and the timed call gives the untimed call's bytes.
+TEST(CudaApi, TimedStereoCallReportsTheTotalOnly) {
+  ORBGPU_REQUIRE_GPU();
+  const StereoCalibration calibration{435.2f, 47.872f};
+  Extractor untimed({}, Backend::Cuda), timed({}, Backend::Cuda);
+  const auto [l, r] = shifted_pair(752, 480, 6);
+  const StereoFeatures expected = untimed.extract_stereo(l, r, calibration);
+  ExtractionTimes times;
+  times.left_ms = 1.0;  // a stale value the call must clear
+  const StereoFeatures got = timed.extract_stereo(l, r, calibration, times);
+  EXPECT_EQ(first_difference(dump_of(expected.left, l.size()), dump_of(got.left, l.size())), "");
+  EXPECT_EQ(first_difference(dump_of(expected.right, r.size()), dump_of(got.right, r.size())), "");
+  EXPECT_EQ(format_stereo_dump(expected, l.size(), calibration), format_stereo_dump(got, l.size(), calibration));
+  EXPECT_GT(times.total_ms, 0.0);
+  EXPECT_FALSE(times.left_ms || times.right_ms || times.stereo_matching_ms);
 }
 
 TEST(CudaApi, RepeatedRunsAndSizeChangesAreIdentical) {

@@ -1,5 +1,6 @@
-// orbgpu-slam's FeaturePipeline times the left extraction, the right extraction and stereo
-// matching apart on the host backends: its features must stay exactly Extractor::extract_stereo's.
+// orbgpu-slam's FeaturePipeline reads the left extraction's, the right extraction's and stereo
+// matching's times from the host backends' timed Extractor::extract_stereo: its features must
+// stay exactly the untimed call's, and its total covers the parts.
 #include <cstring>
 #include <vector>
 
@@ -33,7 +34,7 @@ void expect_same_floats(const std::vector<float>& a, const std::vector<float>& b
 
 class FeaturePipelineSplit : public ::testing::TestWithParam<Backend> {};
 
-TEST_P(FeaturePipelineSplit, GivesExtractStereosBitsAndTimesItsParts) {
+TEST_P(FeaturePipelineSplit, GivesExtractStereosBitsAndItsStageTimes) {
   const orbgpu::ExtractorConfig config;
   const orbgpu::StereoCalibration calibration{435.2f, 47.872f};
   orbgpu::Extractor extractor(config, GetParam());

@@ -31,11 +31,8 @@ FeaturePipeline::FeaturePipeline(const ExtractorConfig& config, Backend backend)
     return;
   }
 #endif
-  host_left_ = std::make_unique<Extractor>(config, backend);
-  host_right_ = std::make_unique<Extractor>(config, backend);
-  // The matcher Extractor::extract_stereo uses on this backend.
-  matcher_ = backend == Backend::Reference ? StereoMatcher::Reference : StereoMatcher::Portable;
-  scales_ = host_left_->scales();
+  host_ = std::make_unique<Extractor>(config, backend);
+  scales_ = host_->scales();
 }
 
 FeaturePipeline::~FeaturePipeline() = default;
@@ -64,20 +61,7 @@ StereoFeatures FeaturePipeline::take(Times& times) {
 #ifdef ORBGPU_WITH_CUDA
   if (cuda_) out = cuda_->extractor.collect_stereo();
 #endif
-  if (host_left_) {
-    // Extractor::extract_stereo(left, right, calibration)'s steps, in its order (match_stereo
-    // checks the sizes and the calibration as it does).
-    auto t = Clock::now();
-    out.right = host_right_->extract(right, LappingArea{0, 0});
-    times.right_ms = ms_since(t);
-    t = Clock::now();
-    out.left = host_left_->extract(left, LappingArea{0, 0});
-    times.left_ms = ms_since(t);
-    t = Clock::now();
-    out.matches = match_stereo(out.left, out.right, host_left_->pyramid(), host_right_->pyramid(), scales_,
-                               calibration_, matcher_);
-    times.stereo_matching_ms = ms_since(t);
-  }
+  if (host_) out = host_->extract_stereo(left, right, calibration_, times);
   times.total_ms = submit_ms_ + ms_since(t0);
   return out;
 }

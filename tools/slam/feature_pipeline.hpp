@@ -4,12 +4,10 @@
 // frame t+1 while frame t is tracked; the host backends extract in take(). Either way take()
 // returns exactly what Extractor::extract_stereo would: only when the work runs changes.
 //
-// Stage times: the host backends extract the right image, then the left one (as
-// Extractor::extract_stereo does, each on its own Extractor so both pyramids stay for the
-// matcher), then match, each timed on its own. The Cuda backend runs the whole pair as one
-// device submission, so only the pair's total is known (the parts are left unset).
+// Stage times: the host backends' Extractor::extract_stereo reports the right extraction, the
+// left one and stereo matching apart (orbgpu/extraction_times.hpp). The Cuda backend runs the
+// whole pair as one device submission, so only the pair's total is known (the parts are unset).
 #include <memory>
-#include <optional>
 
 #include <opencv2/core.hpp>
 
@@ -29,16 +27,14 @@ class FeaturePipeline {
   // At most one pair is outstanding (std::logic_error otherwise).
   void submit(const cv::Mat& left, const cv::Mat& right);
   bool pending() const { return pending_; }
-  struct Times {
-    double total_ms = 0;  // in take() and submit(): extraction of both images and stereo matching
-    std::optional<double> left_ms, right_ms, stereo_matching_ms;  // host backends only
-  };
-  // The features of the submitted pair; `times` receives the time spent here and in submit().
+  // total_ms: the time spent in take() and submit() (extraction of both images and stereo
+  // matching); the parts as the extractor reports them (host backends only).
+  using Times = ExtractionTimes;
+  // The features of the submitted pair and their times.
   StereoFeatures take(Times& times);
 
  private:
-  std::unique_ptr<Extractor> host_left_, host_right_;
-  StereoMatcher matcher_ = StereoMatcher::Portable;
+  std::unique_ptr<Extractor> host_;
   struct CudaSide;  // the CudaExtractor in builds with CUDA
   std::unique_ptr<CudaSide> cuda_;
   ScaleTables scales_;
