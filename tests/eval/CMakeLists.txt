@@ -15,11 +15,14 @@ add_executable(orbgpu_eval_tests
   alignment_test.cpp
   bad_input_test.cpp
   cli_test.cpp
+  estimate_labels_test.cpp
   kitti_error_test.cpp
   metrics_test.cpp
   trajectory_io_test.cpp)
+# The label function of orbgpu-eval, tested on its own (estimate_labels_test.cpp).
+target_sources(orbgpu_eval_tests PRIVATE ${ORBGPU_SOURCE_DIR}/tools/eval/estimate_labels.cpp)
 target_link_libraries(orbgpu_eval_tests PRIVATE orbgpu_eval nlohmann_json::nlohmann_json GTest::gtest_main)
-target_include_directories(orbgpu_eval_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_include_directories(orbgpu_eval_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests ${ORBGPU_SOURCE_DIR}/tools)
 target_compile_definitions(orbgpu_eval_tests PRIVATE ORBGPU_EVAL_EXE="$<TARGET_FILE:orbgpu-eval>")
 add_dependencies(orbgpu_eval_tests orbgpu-eval)
 if(TARGET orbgpu-synth)

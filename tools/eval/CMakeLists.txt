@@ -15,6 +15,7 @@ find_package(nlohmann_json CONFIG REQUIRED)
 
 add_executable(orbgpu-eval
   main.cpp
+  estimate_labels.cpp
   eval_options.cpp
   evaluation_run.cpp
   figures.cpp

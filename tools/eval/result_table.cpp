@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <vector>
+
+#include "estimate_labels.hpp"
 
 namespace orbgpu::eval_tool {
 namespace {
@@ -45,10 +48,9 @@ std::vector<Row> rows(const EvaluationRun& run) {
 }  // namespace
 
 std::string estimate_label(const EvaluationRun& run, std::size_t index) {
-  const auto name = [&](std::size_t i) { return run.estimates[i].file.path.filename().string(); };
-  for (std::size_t i = 0; i < run.estimates.size(); ++i)
-    if (i != index && name(i) == name(index)) return run.estimates[index].file.path.string();
-  return name(index);
+  std::vector<std::filesystem::path> paths;
+  for (const EstimateRun& estimate : run.estimates) paths.push_back(estimate.file.path);
+  return estimate_labels(paths).at(index);
 }
 
 std::string text_table(const EvaluationRun& run) {

@@ -9,7 +9,8 @@ namespace orbgpu::eval_tool {
 std::string text_table(const EvaluationRun& run);
 std::string markdown_table(const EvaluationRun& run);
 
-/// "gpu.txt" or, when two estimates share a file name, the path as given.
+/// Estimate `index`'s label (estimate_labels.hpp): its file name, or its run folder where
+/// estimates share a file name.
 std::string estimate_label(const EvaluationRun& run, std::size_t index);
 
 }  // namespace orbgpu::eval_tool
