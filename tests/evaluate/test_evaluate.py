@@ -1,7 +1,7 @@
 """orbgpu-evaluate: suite files, resuming, the report against orbgpu-eval, the --quick suite.
 
 Usage: test_evaluate.py CASE BIN_DIR WORK_DIR (CASE: suite_parsing, kitti_ground_truth, kitti_target,
-stage_samples, resume, report_matches_eval, quick). BIN_DIR holds orbgpu-evaluate and the tools it drives; its modules are
+stage_samples, resume, report_matches_eval, quick, python_choice). BIN_DIR holds orbgpu-evaluate and the tools it drives; its modules are
 imported from BIN_DIR/../share/orbgpu/evaluate."""
 
 import json
@@ -16,7 +16,7 @@ CASE, BIN_DIR, WORK_DIR = sys.argv[1], os.path.abspath(sys.argv[2]), os.path.abs
 SHARE = os.path.join(os.path.dirname(BIN_DIR), "share", "orbgpu", "evaluate")
 sys.path.insert(0, SHARE)
 
-from orbgpu_evaluate import figures, report, results  # noqa: E402
+from orbgpu_evaluate import figures, interpreter, report, results  # noqa: E402
 from orbgpu_evaluate.runs import _kitti_ground_truth  # noqa: E402
 from orbgpu_evaluate.suite import DatasetSource, SuiteError, SynthSource, load_suite, parse_suite_text  # noqa: E402
 from orbgpu_evaluate.tools import presets_from_help  # noqa: E402
@@ -444,11 +444,90 @@ class Quick(unittest.TestCase):
         self.assertTrue(os.path.isfile(os.path.join(out, "figures", "smoke", "ate_over_time.png")))
 
 
+class PythonChoice(unittest.TestCase):
+    """Which Python runs orbgpu-evaluate (the figures need numpy and matplotlib there) and what it says."""
+
+    def setUp(self):
+        self.work = fresh_dir("python_choice")
+        self.fake = write(os.path.join(self.work, "fake-python"), "#!/bin/sh\n")
+        os.chmod(self.fake, 0o755)
+        self.plain = write(os.path.join(self.work, "not-executable"), "")
+
+    def test_order_of_choice(self):
+        env = interpreter.ENV_VARIABLE
+        choose = interpreter.choose_python
+        self.assertEqual(choose({env: self.fake}, "/recorded/python", "/current"), (self.fake, f"${env}"))
+        self.assertEqual(choose({}, self.fake, "/current"),
+                         (self.fake, "the project's Python environment, recorded by the build"))
+        python, reason = choose({}, os.path.join(self.work, "gone", "python"), "/current")
+        self.assertEqual(python, "/current")
+        self.assertIn("the recorded project environment " + os.path.join(self.work, "gone", "python") + " is missing",
+                      reason)
+        self.assertEqual(choose({}, None, "/current"), ("/current", "the Python running orbgpu-evaluate"))
+        self.assertEqual(choose({env: ""}, None, "/current")[0], "/current")
+        self.assertEqual(choose({env: "sh"}, None, "/current")[0], shutil.which("sh"))
+        for bad in (self.plain, os.path.join(self.work, "nothing"), self.work):
+            with self.assertRaisesRegex(interpreter.InterpreterError, "not an executable file"):
+                choose({env: bad}, self.fake, "/current")
+
+    def test_record(self):
+        self.assertIsNone(interpreter.recorded_python(self.work))
+        write(os.path.join(self.work, interpreter.RECORD_FILE), "")
+        self.assertIsNone(interpreter.recorded_python(self.work))
+        write(os.path.join(self.work, interpreter.RECORD_FILE), "/env/bin/python\n")
+        self.assertEqual(interpreter.recorded_python(self.work), "/env/bin/python")
+
+    def test_message(self):
+        self.assertEqual(interpreter.missing_figure_modules(lambda name: None), ["numpy", "matplotlib"])
+        self.assertEqual(interpreter.missing_figure_modules(lambda name: None if name == "matplotlib" else object()),
+                         ["matplotlib"])
+        skipped = interpreter.startup_message("/usr/bin/python3", "why", ["numpy", "matplotlib"], True)
+        self.assertTrue(skipped.startswith("python /usr/bin/python3 (why): no numpy, no matplotlib, so the "
+                                           "error-coloured top views are skipped"), skipped)
+        self.assertIn("scripts/python-env.sh DIR", skipped)
+        self.assertIn(f"{interpreter.ENV_VARIABLE}=DIR/bin/python", skipped)
+        drawn = interpreter.startup_message("/env/bin/python", "why", [], True)
+        self.assertEqual(drawn, "python /env/bin/python (why): numpy and matplotlib found, the error-coloured top "
+                                "views are drawn")
+        self.assertEqual(interpreter.startup_message("/p", "why", ["numpy"], False), "python /p (why); figures off "
+                                                                                     "(--no-figures)")
+
+    def test_the_program_runs_under_the_chosen_python(self):
+        missing_suite = os.path.join(self.work, "nothing.suite")
+        out = os.path.join(self.work, "out")
+        # Without a choice: the build's record where it names an interpreter, else this one.
+        recorded = interpreter.recorded_python(SHARE)
+        expected = recorded if recorded and os.access(recorded, os.X_OK) else sys.executable
+        env = {k: v for k, v in os.environ.items() if k != interpreter.ENV_VARIABLE}
+        result = subprocess.run([sys.executable, EVALUATE, missing_suite, "--out", out], capture_output=True,
+                                text=True, env=env)
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertTrue(result.stdout.startswith(f"orbgpu-evaluate: python {expected} ("), result.stdout)
+        result = subprocess.run([sys.executable, EVALUATE, missing_suite, "--out", out], capture_output=True,
+                                text=True, env={**env, interpreter.ENV_VARIABLE: self.plain})
+        self.assertEqual(result.returncode, 2)
+        self.assertIn(f"${interpreter.ENV_VARIABLE}={self.plain}: not an executable file", result.stderr)
+        self.assertEqual(result.stdout, "")
+        # A bare environment (no numpy, no matplotlib): re-executed there, it says the figures are skipped.
+        bare = os.path.join(self.work, "bare")
+        made = subprocess.run([sys.executable, "-m", "venv", "--without-pip", bare], capture_output=True, text=True)
+        if made.returncode != 0:
+            self.skipTest(f"python -m venv failed: {made.stderr.strip()}")
+        bare_python = os.path.join(bare, "bin", "python")
+        result = subprocess.run([sys.executable, EVALUATE, missing_suite, "--out", out], capture_output=True,
+                                text=True, env={**env, interpreter.ENV_VARIABLE: bare_python})
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertTrue(result.stdout.startswith(
+            f"orbgpu-evaluate: python {bare_python} (${interpreter.ENV_VARIABLE}): no numpy, no matplotlib, so the "
+            "error-coloured top views are skipped"), result.stdout)
+        self.assertIn("no such suite file", result.stderr)
+
+
 if __name__ == "__main__":
     classes = {"suite_parsing": SuiteParsing, "kitti_ground_truth": KittiGroundTruth, "kitti_target": KittiTarget,
                "stage_samples": StageSamples,
                "resume": Resume,
-               "report_matches_eval": ReportMatchesEval, "quick": Quick}
+               "report_matches_eval": ReportMatchesEval, "quick": Quick, "python_choice": PythonChoice}
     os.makedirs(WORK_DIR, exist_ok=True)
     suite = unittest.defaultTestLoader.loadTestsFromTestCase(classes[CASE])
     outcome = unittest.TextTestRunner(verbosity=2).run(suite)

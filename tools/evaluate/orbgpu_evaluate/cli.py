@@ -6,9 +6,9 @@ import os
 import subprocess
 import sys
 import time
-from typing import List
+from typing import List, Optional, Tuple
 
-from . import figures, report
+from . import figures, interpreter, report
 from .machine import describe_machine
 from .runs import RunSpec, SequenceUnavailable, execute_run, prepare_sequence, run_folder
 from .suite import BACKENDS, SuiteError, load_suite
@@ -77,13 +77,17 @@ def _print_version(bin_dir: str) -> int:
     return 0
 
 
-def main(argv: List[str], suites_dir: str) -> int:
+def main(argv: List[str], suites_dir: str, python: Optional[Tuple[str, str]] = None) -> int:
+    """python: (interpreter, why) as the launcher chose it (interpreter.run_under_chosen_python)."""
     if "--version" in argv:
         bin_dir = os.path.dirname(os.path.abspath(sys.argv[0]))
         if "--bin-dir" in argv[:-1]:
             bin_dir = argv[argv.index("--bin-dir") + 1]
         return _print_version(bin_dir)
     args = _parse_arguments(argv, suites_dir)
+    python_path, python_reason = python or (sys.executable, "the Python running orbgpu-evaluate")
+    _progress(interpreter.startup_message(python_path, python_reason, interpreter.missing_figure_modules(),
+                                          not args.no_figures))
     try:
         suite = load_suite(args.suite, suites_dir)
         tools = Tools.find(args.bin_dir)
