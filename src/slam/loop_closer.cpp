@@ -175,16 +175,24 @@ std::vector<place::KeyframeId> LoopCloser::retriever_candidates(const KeyFrame& 
   return candidates;
 }
 
-std::vector<place::KeyframeId> LoopCloser::relocalization_candidates(const Frame& frame) {
-  std::vector<place::KeyframeId> out;
-  if (!frame_descriptor_ || !retriever_ || frame.left_image.empty() || retriever_->size() == 0) return out;
-  std::vector<float> d;
+std::vector<float> LoopCloser::describe_lost_frame(const cv::Mat& left_image) {
+  if (!frame_descriptor_ || !retriever_ || left_image.empty()) return {};
+  {
+    std::lock_guard<std::mutex> map_lock(map_.mutex());
+    if (retriever_->size() == 0) return {};
+  }
   try {
-    d = frame_descriptor_->describe(frame.left_image);
+    return frame_descriptor_->describe(left_image);
   } catch (const std::exception& e) {
     record_descriptor_error(e.what());
-    return out;  // BoW's candidates only
+    return {};  // BoW's candidates only
   }
+}
+
+std::vector<place::KeyframeId> LoopCloser::relocalization_candidates(const Frame& frame) {
+  std::vector<place::KeyframeId> out;
+  const std::vector<float>& d = frame.place_descriptor;
+  if (!retriever_ || d.empty()) return out;
   double norm2 = 0.0;
   for (const float v : d) norm2 += static_cast<double>(v) * v;
   if (std::isfinite(norm2) && std::fabs(std::sqrt(norm2) - 1.0) <= 1e-3)

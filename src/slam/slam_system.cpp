@@ -179,12 +179,17 @@ FrameReport SlamSystem::process(std::int64_t timestamp_ns, StereoFeatures featur
   auto frame_features = FrameFeatures::from_stereo(std::move(features), context_->camera);
   for (const float d : frame_features->depth) report.stereo_points += d > 0 ? 1 : 0;
   Frame frame(next_frame_id_++, timestamp_ns, context_, std::move(frame_features));
-  if (loop_closer_ && loop_closer_->uses_images()) frame.left_image = left_image;
 
   const bool idle = mapper_.idle();
   const int queued = mapper_.queued();
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = thread_cpu_ms();
+  // A lost frame's CNN descriptor before the map's lock: under it, local mapping and loop
+  // closing would wait for the network (hundreds of milliseconds on a CPU). Only this thread
+  // changes the tracker's state; a frame without features is not relocalized.
+  const TrackingState state = tracker_.state();
+  if (loop_closer_ && frame.size() > 0 && (state == TrackingState::Lost || state == TrackingState::Relocalizing))
+    frame.place_descriptor = loop_closer_->describe_lost_frame(left_image);
   TrackResult result;
   {
     std::lock_guard<std::mutex> lock(map_.mutex());

@@ -11,6 +11,7 @@ find_package(Ceres REQUIRED)
 add_executable(orbgpu_slam_tests
   test_bundle_problem.cpp
   test_cnn_loop_closing.cpp
+  test_cnn_relocalization.cpp
   test_essential_graph.cpp
   test_global_bundle_adjustment.cpp
   test_imu_preintegration.cpp

@@ -32,21 +32,6 @@ constexpr int kOld = 3, kElsewhere = 30, kLookAlikes = 4, kCurrent = 4;
 constexpr std::size_t kDelta = 20;
 const Rigid3 kDrift{so3_exp({0.02, 0.06, -0.03}), {0.5, -0.15, 0.25}};
 
-// A 96 x 144 image of random 8 x 8 blocks, plus per-pixel noise.
-cv::Mat blocks_image(std::uint32_t seed, std::mt19937& noise_rng) {
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> level(20, 235);
-  std::normal_distribution<double> noise(0.0, 2.0);
-  cv::Mat image(96, 144, CV_8UC1);
-  std::vector<int> cells(12 * 18);
-  for (int& c : cells) c = level(rng);
-  for (int y = 0; y < image.rows; ++y)
-    for (int x = 0; x < image.cols; ++x)
-      image.at<unsigned char>(y, x) =
-          cv::saturate_cast<unsigned char>(cells[static_cast<std::size_t>((y / 8) * 18 + x / 8)] + noise(noise_rng));
-  return image;
-}
-
 struct CnnLoopScene {
   std::shared_ptr<const FrameContext> ctx = testing::make_context();
   Map map;
@@ -72,7 +57,7 @@ void build(CnnLoopScene& s, unsigned seed) {
   const auto add_keyframe = [&](const Rigid3& T_true, const Rigid3& T_estimate, const std::vector<testing::ObservedPoint>& pts,
                                 std::vector<MapPoint*>& map_points, const Rigid3& world_of_points, std::uint32_t image) {
     KeyFrame* kf = testing::add_observed_keyframe(s.map, s.ctx, rng, T_true, T_estimate, pts, map_points, world_of_points);
-    kf->place_image = blocks_image(image, rng);
+    kf->place_image = testing::blocks_image(image, rng);
     s.keyframes.push_back(kf);
   };
   std::vector<MapPoint*> old_points;
@@ -107,16 +92,10 @@ void build(CnnLoopScene& s, unsigned seed) {
   s.vocabulary = std::make_shared<const place::Vocabulary>(place::Vocabulary::train(descriptors, params));
 }
 
-std::unique_ptr<vpr::GlobalDescriptor> tiny_descriptor() {
-  // Through the file format, which computes the layers' shapes.
-  return vpr::make_global_descriptor(vpr::parse_network(vpr::encode_network(testing::tiny_vpr_network()), "tiny"),
-                                     vpr::DescriptorBackend::Cpu);
-}
-
 // The tiny network, except that every call from the `fail_from`-th on throws (a device error, say).
 class FailingDescriptor : public vpr::GlobalDescriptor {
  public:
-  explicit FailingDescriptor(int fail_from) : inner_(tiny_descriptor()), fail_from_(fail_from) {}
+  explicit FailingDescriptor(int fail_from) : inner_(testing::tiny_vpr_descriptor()), fail_from_(fail_from) {}
   std::vector<float> describe(const cv::Mat& gray) override {
     if (++calls_ >= fail_from_) throw std::runtime_error("device lost (call " + std::to_string(calls_) + ")");
     return inner_->describe(gray);
@@ -136,7 +115,7 @@ struct Outcome {
 };
 
 // Feeds every keyframe to a sequential loop closer, in id order.
-Outcome close_loops(CnnLoopScene& s, std::unique_ptr<vpr::GlobalDescriptor> descriptor = tiny_descriptor()) {
+Outcome close_loops(CnnLoopScene& s, std::unique_ptr<vpr::GlobalDescriptor> descriptor = testing::tiny_vpr_descriptor()) {
   SlamConfig config;
   config.sequential = true;
   LocalMapper mapper(s.map, false);
@@ -278,20 +257,19 @@ TEST(CnnLoopClosing, RelocalizationCandidatesIncludeTheLastDeltaKeyframes) {
   Tracker tracker(s.map, config);
   Relocalizer relocalizer(s.map, s.vocabulary);
   for (KeyFrame* kf : s.keyframes) relocalizer.add(*kf);
-  LoopCloser closer(s.map, mapper, tracker, relocalizer, false, false, LoopClosingParams{}, tiny_descriptor(),
-                    tiny_descriptor());
-  Frame lost;
-  {
-    std::lock_guard<std::mutex> lock(s.map.mutex());
-    EXPECT_TRUE(closer.relocalization_candidates(lost).empty()) << "no keyframe described yet";
-  }
+  LoopCloser closer(s.map, mapper, tracker, relocalizer, false, false, LoopClosingParams{}, testing::tiny_vpr_descriptor(),
+                    testing::tiny_vpr_descriptor());
+  std::mt19937 noise(5);
+  const cv::Mat place_a = testing::blocks_image(1000, noise);
+  EXPECT_TRUE(closer.describe_lost_frame(place_a).empty()) << "no keyframe described yet";
   for (KeyFrame* kf : s.keyframes) {
     closer.insert(kf);
     closer.run_queued();
   }
   closer.flush();
-  std::mt19937 noise(5);
-  lost.left_image = blocks_image(1000, noise);  // place A
+  Frame lost;
+  lost.place_descriptor = closer.describe_lost_frame(place_a);
+  ASSERT_EQ(lost.place_descriptor.size(), static_cast<std::size_t>(12 * 18));
   std::vector<place::KeyframeId> ids;
   {
     std::lock_guard<std::mutex> lock(s.map.mutex());

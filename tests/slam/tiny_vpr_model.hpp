@@ -2,9 +2,16 @@
 // A tiny CNN global descriptor the SLAM tests write as an .orbnet file: the gray image resized to
 // 48 x 72, averaged over 4 x 4 cells, each cell minus the mean of its 3 x 3 neighbourhood (a
 // fixed convolution), flattened and L2-normalized: a "tiny image" of local contrast, enough to
-// tell the places of a synthetic sequence apart.
+// tell the places of a synthetic sequence apart; and images of random blocks it tells apart.
+#include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <random>
+#include <vector>
 
+#include <opencv2/core.hpp>
+
+#include "orbgpu/vpr/global_descriptor.hpp"
 #include "orbgpu/vpr/network.hpp"
 
 namespace orbgpu::slam::testing {
@@ -41,5 +48,26 @@ inline vpr::Network tiny_vpr_network() {
 }
 
 inline void write_tiny_vpr_model(const std::filesystem::path& file) { vpr::save_network(tiny_vpr_network(), file); }
+
+// The tiny network on the CPU, through the file format (which computes the layers' shapes).
+inline std::unique_ptr<vpr::GlobalDescriptor> tiny_vpr_descriptor() {
+  return vpr::make_global_descriptor(vpr::parse_network(vpr::encode_network(tiny_vpr_network()), "tiny"),
+                                     vpr::DescriptorBackend::Cpu);
+}
+
+// A 96 x 144 image of random 8 x 8 blocks (the place `seed`), plus per-pixel noise.
+inline cv::Mat blocks_image(std::uint32_t seed, std::mt19937& noise_rng) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> level(20, 235);
+  std::normal_distribution<double> noise(0.0, 2.0);
+  cv::Mat image(96, 144, CV_8UC1);
+  std::vector<int> cells(12 * 18);
+  for (int& c : cells) c = level(rng);
+  for (int y = 0; y < image.rows; ++y)
+    for (int x = 0; x < image.cols; ++x)
+      image.at<unsigned char>(y, x) =
+          cv::saturate_cast<unsigned char>(cells[static_cast<std::size_t>((y / 8) * 18 + x / 8)] + noise(noise_rng));
+  return image;
+}
 
 }  // namespace orbgpu::slam::testing

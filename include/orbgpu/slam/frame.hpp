@@ -28,9 +28,10 @@ struct Frame {
   NavState nav;
   bool has_nav = false;
   std::shared_ptr<const ImuPreintegration> imu_from_last_frame, imu_from_last_keyframe;
-  // --place-recognition cnn: the left image (shared, not copied), for the CNN descriptor of a
-  // lost frame's relocalization candidates; empty otherwise.
-  cv::Mat left_image;
+  // --place-recognition cnn, a lost frame: the CNN descriptor of its left image, computed before
+  // the map's lock is taken (LoopCloser::describe_lost_frame), for the retriever's relocalization
+  // candidates; empty otherwise.
+  std::vector<float> place_descriptor;
 
   Frame() = default;
   Frame(std::uint64_t id, std::int64_t timestamp_ns, std::shared_ptr<const FrameContext> ctx,

@@ -139,9 +139,14 @@ class LoopCloser {
   LoopClosingStats stats() const;
   // Whether keyframes need KeyFrame::place_image (a global descriptor is in use).
   bool uses_images() const { return descriptor_ != nullptr; }
+  // A lost frame's descriptor of its left image, for Frame::place_descriptor (the tracking
+  // thread, without the map's lock: on a CPU it takes as long as a keyframe's); empty without a
+  // frame descriptor or an image, while the retriever holds no keyframe, or when the network
+  // throws (counted in the stats).
+  std::vector<float> describe_lost_frame(const cv::Mat& left_image);
   // Relocalization of a lost frame (the tracker, under the map's lock): the keyframes of the
-  // retriever scoring at least the gate's threshold against the descriptor of frame.left_image,
-  // the last delta included, best first, at most K; empty without an image or a frame descriptor.
+  // retriever scoring at least the gate's threshold against frame.place_descriptor, the last
+  // delta included, best first, at most K; empty without a descriptor.
   std::vector<place::KeyframeId> relocalization_candidates(const Frame& frame);
 
  private:

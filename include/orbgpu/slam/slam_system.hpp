@@ -110,6 +110,9 @@ class SlamSystem {
   std::size_t active_keyframes();
   std::size_t active_points();
   std::shared_ptr<const FrameContext> context() const { return context_; }
+  // The map's mutex: held while a frame is tracked and while local mapping or loop closing
+  // changes the map (for a look at the map from another thread).
+  std::mutex& map_mutex() { return map_.mutex(); }
 
  private:
   struct Record {
