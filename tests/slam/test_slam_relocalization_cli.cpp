@@ -1,6 +1,7 @@
 // orbgpu-slam relocalization end to end: black frames in a stereo orbgpu-synth sequence lose the
-// track, which resumes in the same map when the images return; deterministic; a timeout falls
-// back to a new map; a bad vocabulary file is a usage error.
+// track, which resumes in the same map when the images return (also through the CNN retriever's
+// candidates with --place-recognition cnn); deterministic; a timeout falls back to a new map; a
+// bad vocabulary file is a usage error.
 #include <unistd.h>
 
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "orbgpu/eval/ground_truth.hpp"
 #include "orbgpu/eval/trajectory_file.hpp"
 #include "slam_cli_support.hpp"
+#include "tiny_vpr_model.hpp"
 
 namespace {
 
@@ -32,12 +34,15 @@ class SlamRelocalizationCli : public ::testing::Test {
  protected:
   static fs::path root_;
   static fs::path sequence_;
+  static fs::path model_;
 
   static void SetUpTestSuite() {
     root_ = fs::temp_directory_path() / ("orbgpu_slam_reloc_cli_" + std::to_string(::getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_);
     sequence_ = root_ / "seq";
+    model_ = root_ / "thumbnail.orbnet";
+    orbgpu::slam::testing::write_thumbnail_vpr_model(model_);
     const CommandResult r = run_command(std::string(ORBGPU_SYNTH_EXE) + " --out '" + sequence_.string() +
                                             "' --duration 4 --seed 2 --preset handheld --threads 2",
                                         root_ / "synth.log");
@@ -67,6 +72,14 @@ class SlamRelocalizationCli : public ::testing::Test {
 
 fs::path SlamRelocalizationCli::root_;
 fs::path SlamRelocalizationCli::sequence_;
+fs::path SlamRelocalizationCli::model_;
+
+// The first frame after the black ones that was relocalized, -1 when none was.
+int relocalized_frame(const nlohmann::json& frames) {
+  for (int i = kFirstBlack + kBlack; i < static_cast<int>(frames.size()); ++i)
+    if (frames[static_cast<std::size_t>(i)]["relocalized"].get<bool>()) return i;
+  return -1;
+}
 
 TEST_F(SlamRelocalizationCli, TrackResumesInTheSameMapAfterBlackFrames) {
   const CommandResult r = slam("reloc", "--sequential --gt");
@@ -102,6 +115,40 @@ TEST_F(SlamRelocalizationCli, TrackResumesInTheSameMapAfterBlackFrames) {
   using namespace orbgpu::eval;
   const GroundTruth gt = read_ground_truth(sequence_);
   const TrajectoryFile est = read_trajectory_file(root_ / "reloc" / "CameraTrajectory.txt");
+  const Trajectory body = camera_to_body(est.trajectory, read_body_from_camera(sequence_ / "mav0"));
+  EXPECT_LT(evaluate(gt.file.trajectory, body, EvaluationSettings{}).ate.rmse, 0.05);
+}
+
+// --place-recognition cnn: each lost frame with features (the black ones have none) asks the
+// retriever with its descriptor, and the retriever's candidates, tried before BoW's, place the
+// track in the same map again. The thumbnail model: the contrast model's cosines between views
+// this far apart are far below the gate's threshold, so the retriever would offer nothing.
+TEST_F(SlamRelocalizationCli, CnnPlaceRecognitionRelocalizesThroughTheRetrieverInTheSameMap) {
+  const CommandResult r = slam("cnn", "--sequential --gt --place-recognition cnn --vpr-model '" + model_.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("new map"), std::string::npos) << r.output;
+  const nlohmann::json s = stats("cnn");
+  EXPECT_EQ(s["summary"]["maps"], 1);
+  EXPECT_EQ(s["summary"]["relocalizations"], 1);
+  const auto& frames = s["frames"];
+  ASSERT_EQ(frames.size(), static_cast<std::size_t>(kFrames));
+  EXPECT_EQ(frames[kFirstBlack]["state"], "lost");
+  const int relocalized_at = relocalized_frame(frames);
+  ASSERT_GE(relocalized_at, kFirstBlack + kBlack) << r.output;
+  EXPECT_LT(relocalized_at, kFirstBlack + kBlack + 5);
+  for (int i = relocalized_at; i < kFrames; ++i) {
+    EXPECT_EQ(frames[static_cast<std::size_t>(i)]["state"], "ok") << i;
+    EXPECT_FALSE(frames[static_cast<std::size_t>(i)]["new_map"].get<bool>()) << i;
+  }
+  const nlohmann::json& p = s["place_recognition"];
+  EXPECT_EQ(p["method"], "cnn");
+  EXPECT_GE(p["keyframes_described"].get<int>(), 2);
+  EXPECT_EQ(p["relocalization_queries"].get<int>(), relocalized_at - (kFirstBlack + kBlack) + 1);
+  EXPECT_GE(p["relocalization_candidates"].get<int>(), 1) << "the retriever offered no keyframe";
+  EXPECT_EQ(p["descriptor_errors"].get<int>(), 0);
+  using namespace orbgpu::eval;
+  const GroundTruth gt = read_ground_truth(sequence_);
+  const TrajectoryFile est = read_trajectory_file(root_ / "cnn" / "CameraTrajectory.txt");
   const Trajectory body = camera_to_body(est.trajectory, read_body_from_camera(sequence_ / "mav0"));
   EXPECT_LT(evaluate(gt.file.trajectory, body, EvaluationSettings{}).ate.rmse, 0.05);
 }

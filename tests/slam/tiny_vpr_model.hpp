@@ -49,6 +49,36 @@ inline vpr::Network tiny_vpr_network() {
 
 inline void write_tiny_vpr_model(const std::filesystem::path& file) { vpr::save_network(tiny_vpr_network(), file); }
 
+// A smoother one: the gray image resized to 48 x 72, averaged over 12 x 12 cells, flattened and
+// L2-normalized (a 4 x 6 thumbnail). Views a few frames apart keep a cosine above the gate's
+// 0.75 (on orbgpu-synth's handheld preset about 0.88 for views 12 frames apart, against about
+// 0.2 with the contrast network), as a lost frame's descriptor needs to find the last keyframes.
+inline vpr::Network thumbnail_vpr_network() {
+  vpr::Network net;
+  net.name = "tiny_thumbnail";
+  net.input = {1, 48, 72};
+  vpr::Layer pool;
+  pool.op = vpr::LayerOp::AveragePool;
+  pool.inputs = {0};
+  pool.window.kernel_h = pool.window.kernel_w = 12;
+  pool.window.stride_h = pool.window.stride_w = 12;
+  net.layers.push_back(pool);
+  vpr::Layer flatten;
+  flatten.op = vpr::LayerOp::Flatten;
+  flatten.inputs = {1};
+  net.layers.push_back(flatten);
+  vpr::Layer normalize;
+  normalize.op = vpr::LayerOp::L2Normalize;
+  normalize.inputs = {2};
+  normalize.eps = 1e-12f;
+  net.layers.push_back(normalize);
+  return net;
+}
+
+inline void write_thumbnail_vpr_model(const std::filesystem::path& file) {
+  vpr::save_network(thumbnail_vpr_network(), file);
+}
+
 // The tiny network on the CPU, through the file format (which computes the layers' shapes).
 inline std::unique_ptr<vpr::GlobalDescriptor> tiny_vpr_descriptor() {
   return vpr::make_global_descriptor(vpr::parse_network(vpr::encode_network(tiny_vpr_network()), "tiny"),
