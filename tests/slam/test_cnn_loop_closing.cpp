@@ -109,29 +109,53 @@ class FailingDescriptor : public vpr::GlobalDescriptor {
   int calls_ = 0;
 };
 
+// The sequential loop-closing rig of a scene: local mapper, tracker, relocalizer (its database
+// holding every keyframe) and a loop closer with `descriptor` (and `frame_descriptor` for lost
+// frames, null: none).
+struct CnnLoopRig {
+  CnnLoopRig(CnnLoopScene& s, std::unique_ptr<vpr::GlobalDescriptor> descriptor,
+             std::unique_ptr<vpr::GlobalDescriptor> frame_descriptor = nullptr)
+      : scene(s), mapper(s.map, false), tracker(s.map, sequential()), relocalizer(s.map, s.vocabulary),
+        closer(s.map, mapper, tracker, relocalizer, false, false, LoopClosingParams{}, std::move(descriptor),
+               std::move(frame_descriptor)) {
+    for (KeyFrame* kf : s.keyframes) relocalizer.add(*kf);
+  }
+
+  // Feeds every keyframe to the closer, in id order.
+  void close_loops() {
+    for (KeyFrame* kf : scene.keyframes) {
+      closer.insert(kf);
+      closer.run_queued();
+    }
+    closer.flush();
+  }
+
+  static SlamConfig sequential() {
+    SlamConfig config;
+    config.sequential = true;
+    return config;
+  }
+
+  CnnLoopScene& scene;
+  LocalMapper mapper;
+  Tracker tracker;
+  Relocalizer relocalizer;
+  LoopCloser closer;
+};
+
 struct Outcome {
   LoopClosingStats stats;
   std::vector<Rigid3> poses;
 };
 
-// Feeds every keyframe to a sequential loop closer, in id order.
+// The stats, and the keyframes' poses, after a rig with `descriptor` closed the scene's loops.
 Outcome close_loops(CnnLoopScene& s, std::unique_ptr<vpr::GlobalDescriptor> descriptor = testing::tiny_vpr_descriptor()) {
-  SlamConfig config;
-  config.sequential = true;
-  LocalMapper mapper(s.map, false);
-  Tracker tracker(s.map, config);
-  Relocalizer relocalizer(s.map, s.vocabulary);
-  for (KeyFrame* kf : s.keyframes) relocalizer.add(*kf);
   Outcome out;
   {
-    LoopCloser closer(s.map, mapper, tracker, relocalizer, false, false, LoopClosingParams{}, std::move(descriptor));
-    EXPECT_TRUE(closer.uses_images());
-    for (KeyFrame* kf : s.keyframes) {
-      closer.insert(kf);
-      closer.run_queued();
-    }
-    closer.flush();
-    out.stats = closer.stats();
+    CnnLoopRig rig(s, std::move(descriptor));
+    EXPECT_TRUE(rig.closer.uses_images());
+    rig.close_loops();
+    out.stats = rig.closer.stats();
   }
   for (const KeyFrame* kf : s.keyframes) out.poses.push_back(kf->T_cw);
   return out;
@@ -251,22 +275,12 @@ TEST(CnnLoopClosing, EverySurvivorGoesStraightToVerification) {
 TEST(CnnLoopClosing, RelocalizationCandidatesIncludeTheLastDeltaKeyframes) {
   CnnLoopScene s;
   build(s, 14);
-  SlamConfig config;
-  config.sequential = true;
-  LocalMapper mapper(s.map, false);
-  Tracker tracker(s.map, config);
-  Relocalizer relocalizer(s.map, s.vocabulary);
-  for (KeyFrame* kf : s.keyframes) relocalizer.add(*kf);
-  LoopCloser closer(s.map, mapper, tracker, relocalizer, false, false, LoopClosingParams{}, testing::tiny_vpr_descriptor(),
-                    testing::tiny_vpr_descriptor());
+  CnnLoopRig rig(s, testing::tiny_vpr_descriptor(), testing::tiny_vpr_descriptor());
+  LoopCloser& closer = rig.closer;
   std::mt19937 noise(5);
   const cv::Mat place_a = testing::blocks_image(1000, noise);
   EXPECT_TRUE(closer.describe_lost_frame(place_a).empty()) << "no keyframe described yet";
-  for (KeyFrame* kf : s.keyframes) {
-    closer.insert(kf);
-    closer.run_queued();
-  }
-  closer.flush();
+  rig.close_loops();
   Frame lost;
   lost.place_descriptor = closer.describe_lost_frame(place_a);
   ASSERT_EQ(lost.place_descriptor.size(), static_cast<std::size_t>(12 * 18));
