@@ -176,10 +176,10 @@ std::vector<place::KeyframeId> LoopCloser::retriever_candidates(const KeyFrame& 
 }
 
 std::vector<float> LoopCloser::describe_lost_frame(const cv::Mat& left_image) {
-  if (!frame_descriptor_ || !retriever_ || left_image.empty()) return {};
+  if (!frame_descriptor_ || left_image.empty()) return {};
   {
-    std::lock_guard<std::mutex> map_lock(map_.mutex());
-    if (retriever_->size() == 0) return {};
+    std::lock_guard<std::mutex> map_lock(map_.mutex());  // the closer's thread replaces the retriever under it
+    if (!retriever_ || retriever_->size() == 0) return {};
   }
   try {
     return frame_descriptor_->describe(left_image);
