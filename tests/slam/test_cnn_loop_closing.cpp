@@ -32,21 +32,6 @@ constexpr int kOld = 3, kElsewhere = 30, kLookAlikes = 4, kCurrent = 4;
 constexpr std::size_t kDelta = 20;
 const Rigid3 kDrift{so3_exp({0.02, 0.06, -0.03}), {0.5, -0.15, 0.25}};
 
-// A 96 x 144 image of random 8 x 8 blocks, plus per-pixel noise.
-cv::Mat blocks_image(std::uint32_t seed, std::mt19937& noise_rng) {
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> level(20, 235);
-  std::normal_distribution<double> noise(0.0, 2.0);
-  cv::Mat image(96, 144, CV_8UC1);
-  std::vector<int> cells(12 * 18);
-  for (int& c : cells) c = level(rng);
-  for (int y = 0; y < image.rows; ++y)
-    for (int x = 0; x < image.cols; ++x)
-      image.at<unsigned char>(y, x) =
-          cv::saturate_cast<unsigned char>(cells[static_cast<std::size_t>((y / 8) * 18 + x / 8)] + noise(noise_rng));
-  return image;
-}
-
 struct CnnLoopScene {
   std::shared_ptr<const FrameContext> ctx = testing::make_context();
   Map map;
@@ -72,7 +57,7 @@ void build(CnnLoopScene& s, unsigned seed) {
   const auto add_keyframe = [&](const Rigid3& T_true, const Rigid3& T_estimate, const std::vector<testing::ObservedPoint>& pts,
                                 std::vector<MapPoint*>& map_points, const Rigid3& world_of_points, std::uint32_t image) {
     KeyFrame* kf = testing::add_observed_keyframe(s.map, s.ctx, rng, T_true, T_estimate, pts, map_points, world_of_points);
-    kf->place_image = blocks_image(image, rng);
+    kf->place_image = testing::blocks_image(image, rng);
     s.keyframes.push_back(kf);
   };
   std::vector<MapPoint*> old_points;
@@ -107,16 +92,10 @@ void build(CnnLoopScene& s, unsigned seed) {
   s.vocabulary = std::make_shared<const place::Vocabulary>(place::Vocabulary::train(descriptors, params));
 }
 
-std::unique_ptr<vpr::GlobalDescriptor> tiny_descriptor() {
-  // Through the file format, which computes the layers' shapes.
-  return vpr::make_global_descriptor(vpr::parse_network(vpr::encode_network(testing::tiny_vpr_network()), "tiny"),
-                                     vpr::DescriptorBackend::Cpu);
-}
-
 // The tiny network, except that every call from the `fail_from`-th on throws (a device error, say).
 class FailingDescriptor : public vpr::GlobalDescriptor {
  public:
-  explicit FailingDescriptor(int fail_from) : inner_(tiny_descriptor()), fail_from_(fail_from) {}
+  explicit FailingDescriptor(int fail_from) : inner_(testing::tiny_vpr_descriptor()), fail_from_(fail_from) {}
   std::vector<float> describe(const cv::Mat& gray) override {
     if (++calls_ >= fail_from_) throw std::runtime_error("device lost (call " + std::to_string(calls_) + ")");
     return inner_->describe(gray);
@@ -130,29 +109,53 @@ class FailingDescriptor : public vpr::GlobalDescriptor {
   int calls_ = 0;
 };
 
+// The sequential loop-closing rig of a scene: local mapper, tracker, relocalizer (its database
+// holding every keyframe) and a loop closer with `descriptor` (and `frame_descriptor` for lost
+// frames, null: none).
+struct CnnLoopRig {
+  CnnLoopRig(CnnLoopScene& s, std::unique_ptr<vpr::GlobalDescriptor> descriptor,
+             std::unique_ptr<vpr::GlobalDescriptor> frame_descriptor = nullptr)
+      : scene(s), mapper(s.map, false), tracker(s.map, sequential()), relocalizer(s.map, s.vocabulary),
+        closer(s.map, mapper, tracker, relocalizer, false, false, LoopClosingParams{}, std::move(descriptor),
+               std::move(frame_descriptor)) {
+    for (KeyFrame* kf : s.keyframes) relocalizer.add(*kf);
+  }
+
+  // Feeds every keyframe to the closer, in id order.
+  void close_loops() {
+    for (KeyFrame* kf : scene.keyframes) {
+      closer.insert(kf);
+      closer.run_queued();
+    }
+    closer.flush();
+  }
+
+  static SlamConfig sequential() {
+    SlamConfig config;
+    config.sequential = true;
+    return config;
+  }
+
+  CnnLoopScene& scene;
+  LocalMapper mapper;
+  Tracker tracker;
+  Relocalizer relocalizer;
+  LoopCloser closer;
+};
+
 struct Outcome {
   LoopClosingStats stats;
   std::vector<Rigid3> poses;
 };
 
-// Feeds every keyframe to a sequential loop closer, in id order.
-Outcome close_loops(CnnLoopScene& s, std::unique_ptr<vpr::GlobalDescriptor> descriptor = tiny_descriptor()) {
-  SlamConfig config;
-  config.sequential = true;
-  LocalMapper mapper(s.map, false);
-  Tracker tracker(s.map, config);
-  Relocalizer relocalizer(s.map, s.vocabulary);
-  for (KeyFrame* kf : s.keyframes) relocalizer.add(*kf);
+// The stats, and the keyframes' poses, after a rig with `descriptor` closed the scene's loops.
+Outcome close_loops(CnnLoopScene& s, std::unique_ptr<vpr::GlobalDescriptor> descriptor = testing::tiny_vpr_descriptor()) {
   Outcome out;
   {
-    LoopCloser closer(s.map, mapper, tracker, relocalizer, false, false, LoopClosingParams{}, std::move(descriptor));
-    EXPECT_TRUE(closer.uses_images());
-    for (KeyFrame* kf : s.keyframes) {
-      closer.insert(kf);
-      closer.run_queued();
-    }
-    closer.flush();
-    out.stats = closer.stats();
+    CnnLoopRig rig(s, std::move(descriptor));
+    EXPECT_TRUE(rig.closer.uses_images());
+    rig.close_loops();
+    out.stats = rig.closer.stats();
   }
   for (const KeyFrame* kf : s.keyframes) out.poses.push_back(kf->T_cw);
   return out;
@@ -272,26 +275,15 @@ TEST(CnnLoopClosing, EverySurvivorGoesStraightToVerification) {
 TEST(CnnLoopClosing, RelocalizationCandidatesIncludeTheLastDeltaKeyframes) {
   CnnLoopScene s;
   build(s, 14);
-  SlamConfig config;
-  config.sequential = true;
-  LocalMapper mapper(s.map, false);
-  Tracker tracker(s.map, config);
-  Relocalizer relocalizer(s.map, s.vocabulary);
-  for (KeyFrame* kf : s.keyframes) relocalizer.add(*kf);
-  LoopCloser closer(s.map, mapper, tracker, relocalizer, false, false, LoopClosingParams{}, tiny_descriptor(),
-                    tiny_descriptor());
-  Frame lost;
-  {
-    std::lock_guard<std::mutex> lock(s.map.mutex());
-    EXPECT_TRUE(closer.relocalization_candidates(lost).empty()) << "no keyframe described yet";
-  }
-  for (KeyFrame* kf : s.keyframes) {
-    closer.insert(kf);
-    closer.run_queued();
-  }
-  closer.flush();
+  CnnLoopRig rig(s, testing::tiny_vpr_descriptor(), testing::tiny_vpr_descriptor());
+  LoopCloser& closer = rig.closer;
   std::mt19937 noise(5);
-  lost.left_image = blocks_image(1000, noise);  // place A
+  const cv::Mat place_a = testing::blocks_image(1000, noise);
+  EXPECT_TRUE(closer.describe_lost_frame(place_a).empty()) << "no keyframe described yet";
+  rig.close_loops();
+  Frame lost;
+  lost.place_descriptor = closer.describe_lost_frame(place_a);
+  ASSERT_EQ(lost.place_descriptor.size(), static_cast<std::size_t>(12 * 18));
   std::vector<place::KeyframeId> ids;
   {
     std::lock_guard<std::mutex> lock(s.map.mutex());
