@@ -91,59 +91,110 @@ std::vector<EssentialEdge> essential_graph_edges(const Map& map, const Essential
   return edges_of(graph_keyframes(map), input);
 }
 
-EssentialGraphResult optimize_essential_graph(Map& map, const EssentialGraphInput& input) {
+EssentialGraphSnapshot gather_essential_graph(const Map& map, const EssentialGraphInput& input) {
   check(input);
-  const auto start = std::chrono::steady_clock::now();
   const KeyFrameSet nodes = graph_keyframes(map);
-  const std::vector<EssentialEdge> edges = edges_of(nodes, input);
+  EssentialGraphSnapshot s;
+  s.epoch = map.epoch();
+  s.four_dof = input.four_dof;
+  s.keyframes_made = map.all_keyframes().size();
+  std::map<const KeyFrame*, int> slot;  // lookup only, never iterated
+  for (KeyFrame* kf : nodes) {
+    slot.emplace(kf, static_cast<int>(s.keyframes.size()));
+    s.keyframes.push_back(kf);
+    s.origin.push_back(pose_in(input.corrected, kf));
+    s.fixed.push_back(kf == input.loop_kf || kf->is_root ? 1 : 0);
+  }
+  for (const EssentialEdge& e : edges_of(nodes, input)) s.edges.push_back({slot.at(e.i), slot.at(e.j), e.T_ij});
+  return s;
+}
 
-  BundleProblem problem(input.four_dof ? BundleProblem::Capacity{0, 0, 4 * nodes.size()} : BundleProblem::Capacity{0, nodes.size(), 0});
-  std::map<KeyFrame*, int, ById<KeyFrame>> block_of;
-  std::map<KeyFrame*, Rigid3, ById<KeyFrame>> origin;
+EssentialGraphSolution solve_essential_graph(const EssentialGraphSnapshot& s) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::size_t n = s.keyframes.size();
+  if (s.origin.size() != n || s.fixed.size() != n)
+    throw std::invalid_argument("essential graph: the snapshot's origins and fixed flags are not of its keyframes");
+  BundleProblem problem(s.four_dof ? BundleProblem::Capacity{0, 0, 4 * n} : BundleProblem::Capacity{0, n, 0});
+  std::vector<int> block(n);
   const double zero4[4] = {0, 0, 0, 0};
-  const auto fixed = [&](const KeyFrame* kf) { return kf == input.loop_kf || kf->is_root; };
-  for (KeyFrame* kf : nodes) {
-    const Rigid3 T0 = pose_in(input.corrected, kf);
-    origin.emplace(kf, T0);
-    block_of.emplace(kf, input.four_dof ? problem.add_block(zero4, 4, fixed(kf)) : problem.add_pose(T0, fixed(kf)));
-  }
-  const auto parameters = [&](KeyFrame* kf) {
-    const int b = block_of.at(kf);
-    return input.four_dof ? problem.block(b) : problem.pose_update(b);
+  for (std::size_t k = 0; k < n; ++k)
+    block[k] = s.four_dof ? problem.add_block(zero4, 4, s.fixed[k] != 0) : problem.add_pose(s.origin[k], s.fixed[k] != 0);
+  const auto parameters = [&](int k) {
+    const int b = block[static_cast<std::size_t>(k)];
+    return s.four_dof ? problem.block(b) : problem.pose_update(b);
   };
-  for (const EssentialEdge& e : edges) {
-    const Rigid3& Ti = origin.at(e.i);
-    const Rigid3& Tj = origin.at(e.j);
-    problem.add_residual(new RelativePoseFactor(Ti, Tj, e.T_ij, input.four_dof), nullptr,
-                         {parameters(e.i), parameters(e.j)});
+  for (const EssentialGraphSnapshot::Edge& e : s.edges) {
+    const Rigid3& Ti = s.origin.at(static_cast<std::size_t>(e.i));
+    const Rigid3& Tj = s.origin.at(static_cast<std::size_t>(e.j));
+    problem.add_residual(new RelativePoseFactor(Ti, Tj, e.T_ij, s.four_dof), nullptr, {parameters(e.i), parameters(e.j)});
   }
-  EssentialGraphResult result;
-  result.keyframes = static_cast<int>(nodes.size());
-  result.edges = static_cast<int>(edges.size());
-  if (!edges.empty()) {
+  EssentialGraphSolution solution;
+  if (!s.edges.empty()) {
     problem.solve(20, BundleProblem::Linear::SparseNormalCholesky);
-    result.iterations = problem.iterations();
+    solution.iterations = problem.iterations();
   }
+  solution.poses.reserve(n);
+  for (std::size_t k = 0; k < n; ++k)
+    solution.poses.push_back(s.fixed[k] ? s.origin[k]
+                             : s.four_dof ? apply_4dof_update(s.origin[k], problem.block(block[k]))
+                                          : problem.pose(block[k]));
+  solution.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return solution;
+}
 
-  // Keyframes take their optimized poses; points then move with their reference keyframe, from
-  // its corrected-or-current pose (the origin).
-  for (KeyFrame* kf : nodes) {
-    const int b = block_of.at(kf);
-    const Rigid3 optimized = fixed(kf) ? origin.at(kf)
-                             : input.four_dof ? apply_4dof_update(origin.at(kf), problem.block(b))
-                                              : problem.pose(b);
+bool apply_essential_graph(Map& map, const EssentialGraphSnapshot& s, const EssentialGraphSolution& solution) {
+  if (solution.poses.size() != s.keyframes.size())
+    throw std::invalid_argument("essential graph: the solution (" + std::to_string(solution.poses.size()) +
+                                " poses) is not of the snapshot (" + std::to_string(s.keyframes.size()) + " keyframes)");
+  if (map.epoch() != s.epoch) return false;
+  struct Correction {
+    Rigid3 before, after;  // the pose the solve started from and the solved one
+  };
+  std::map<KeyFrame*, Correction, ById<KeyFrame>> corrected;
+  for (std::size_t k = 0; k < s.keyframes.size(); ++k) {
+    KeyFrame* kf = s.keyframes[k];
     const Rigid3 stored = kf->T_cw;
-    kf->T_cw = optimized;
+    kf->T_cw = solution.poses[k];
     carry_nav(*kf, stored);
+    corrected.emplace(kf, Correction{s.origin[k], solution.poses[k]});
+  }
+  // Keyframes made during the solve were placed against the poses it started from.
+  const auto& all = map.all_keyframes();
+  for (std::size_t id = s.keyframes_made; id < all.size(); ++id) {
+    KeyFrame* kf = all[id].get();
+    if (kf->bad) continue;
+    auto anchor = kf->parent ? corrected.find(kf->parent) : corrected.end();
+    if (anchor == corrected.end()) {
+      anchor = corrected.lower_bound(kf);  // the first not older: step back to the nearest older
+      if (anchor == corrected.begin()) continue;
+      --anchor;
+    }
+    const Rigid3 stored = kf->T_cw;
+    const Rigid3 after = stored * anchor->second.before.inverse() * anchor->second.after;
+    kf->T_cw = after;
+    carry_nav(*kf, stored);
+    corrected.emplace(kf, Correction{stored, after});
   }
   for (MapPoint* p : map.points()) {
     if (p->bad || p->reference == nullptr) continue;
-    const auto it = origin.find(p->reference);
-    if (it == origin.end()) continue;
-    p->position = p->reference->T_cw.inverse() * (it->second * p->position);
+    const auto it = corrected.find(p->reference);
+    if (it == corrected.end()) continue;
+    p->position = it->second.after.inverse() * (it->second.before * p->position);
     p->update_normal_and_depth(p->reference->ctx->scales);
   }
   map.bump_epoch();
+  return true;
+}
+
+EssentialGraphResult optimize_essential_graph(Map& map, const EssentialGraphInput& input) {
+  const auto start = std::chrono::steady_clock::now();
+  const EssentialGraphSnapshot snapshot = gather_essential_graph(map, input);
+  const EssentialGraphSolution solution = solve_essential_graph(snapshot);
+  apply_essential_graph(map, snapshot, solution);  // the epoch is the gather's: nothing ran between
+  EssentialGraphResult result;
+  result.keyframes = static_cast<int>(snapshot.keyframes.size());
+  result.edges = static_cast<int>(snapshot.edges.size());
+  result.iterations = solution.iterations;
   result.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -3,6 +3,8 @@
 // OptimizeEssentialGraph written from its published description): every active keyframe pose is
 // optimized over a sparse graph of relative-pose edges, then each map point moves with its
 // reference keyframe.
+#include <cstddef>
+#include <cstdint>
 #include <map>
 #include <set>
 #include <vector>
@@ -50,14 +52,52 @@ struct EssentialEdge {
 // without loop_kf or current_kf, where they are the same, or for a negative minimum weight.
 std::vector<EssentialEdge> essential_graph_edges(const Map& map, const EssentialGraphInput& input);
 
-// Optimizes every active keyframe pose over the essential graph (spanning tree, loop edges,
-// covisibility >= min weight, new connections) and moves each map point with its reference
-// keyframe. The starting poses are `corrected` where present, else the poses now; the loop
-// keyframe and the map's root stay fixed; 20 iterations, unit weights, no robust loss. Points
-// move from their reference's corrected-or-current pose to its optimized pose; navigation states
-// (velocity, body pose) rotate with their keyframe. Bumps the map epoch.
-// Throws as essential_graph_edges, before changing anything. Call with the map mutex held and
-// local mapping stopped.
+// The copied state of an essential-graph optimization, taken under the map mutex, so the solve
+// runs without it (as the global BA): the nodes, their starting poses and the edges between them.
+struct EssentialGraphSnapshot {
+  std::uint64_t epoch = 0;  // Map::epoch() at gather
+  bool four_dof = false;
+  std::vector<KeyFrame*> keyframes;  // the active keyframes, by id
+  std::vector<Rigid3> origin;        // parallel: the starting pose (`corrected` where present, else the pose then)
+  std::vector<char> fixed;           // parallel: the loop keyframe and the map's root
+  struct Edge {
+    int i, j;  // into keyframes
+    Rigid3 T_ij;
+  };
+  std::vector<Edge> edges;  // in essential_graph_edges' order
+  // Map::all_keyframes().size() at gather: keyframes from this id on were made during the solve.
+  std::size_t keyframes_made = 0;
+};
+
+struct EssentialGraphSolution {
+  std::vector<Rigid3> poses;  // parallel to snapshot.keyframes
+  int iterations = 0;
+  double ms = 0;
+};
+
+// Under the map mutex. Throws as essential_graph_edges.
+EssentialGraphSnapshot gather_essential_graph(const Map& map, const EssentialGraphInput& input);
+
+// Touches nothing of the map: 20 iterations, unit weights, no robust loss; fixed nodes keep their
+// origin.
+EssentialGraphSolution solve_essential_graph(const EssentialGraphSnapshot& snapshot);
+
+// Under the map mutex with local mapping stopped: the solved keyframes take their poses;
+// keyframes made during the solve (ids from keyframes_made on, not yet in the graph) move with
+// the correction of their spanning-tree parent, else of the nearest older corrected keyframe (a
+// keyframe tracking made has no parent until local mapping connects it), in id order; every map
+// point then moves with its reference keyframe (from the pose the solve started from to the
+// solved one); navigation states (velocity, body pose) rotate with their keyframe. False, and
+// nothing written, when the map's epoch changed since gather (it moved as a whole: the solution
+// is in an old world); true bumps the epoch. Throws std::invalid_argument for a solution that is
+// not of the snapshot.
+bool apply_essential_graph(Map& map, const EssentialGraphSnapshot& snapshot, const EssentialGraphSolution& solution);
+
+// gather, solve and apply at once: call with the map mutex held and local mapping stopped. Every
+// active keyframe pose is optimized over the essential graph (spanning tree, loop edges,
+// covisibility >= min weight, new connections) and each map point moves with its reference
+// keyframe; the loop keyframe and the map's root stay fixed. Throws as essential_graph_edges,
+// before changing anything.
 EssentialGraphResult optimize_essential_graph(Map& map, const EssentialGraphInput& input);
 
 }  // namespace orbgpu::slam::detail

@@ -88,6 +88,10 @@ void LoopCloser::reset() {
   queue_.clear();
   consistency_.reset();
   any_loop_ = false;
+  restart_retriever();
+}
+
+void LoopCloser::restart_retriever() {
   if (retriever_) retriever_ = std::make_unique<place::GlobalRetriever>(retriever_->dimension(), params_.retriever);
 }
 
@@ -211,7 +215,7 @@ void LoopCloser::process(KeyFrame* kf) {
       map_count_ = map_.map_count();
       consistency_.reset();
       any_loop_ = false;
-      if (retriever_) retriever_ = std::make_unique<place::GlobalRetriever>(retriever_->dimension(), params_.retriever);
+      restart_retriever();
     }
     const place::KeyframeDatabase& database = relocalizer_.database();
     if (kf->bad || !database.contains(kf->id)) return;
@@ -312,6 +316,9 @@ LoopCloser::Attempt LoopCloser::close(KeyFrame* kf, KeyFrame* loop, std::vector<
   mapper_.request_stop();
   mapper_.wait_until_stopped();
   Attempt outcome = Attempt::Done;
+  std::unique_ptr<detail::EssentialGraphSnapshot> graph;
+  detail::EssentialGraphInput graph_input;
+  Rigid3 told_tracker;  // the current keyframe's pose the tracker last heard of
   {
     std::lock_guard<std::mutex> lock(map_.mutex());
     if (map_.epoch() != epoch) {
@@ -325,20 +332,42 @@ LoopCloser::Attempt LoopCloser::close(KeyFrame* kf, KeyFrame* loop, std::vector<
       match.T_cw = T_cw;
       match.matches = std::move(matches);
       match.inliers = event.inliers;
-      const Rigid3 before = kf->T_cw;
+      told_tracker = kf->T_cw;
       const bool four_dof = inertial_ && tracker_.imu_initialized();
       const auto t0 = std::chrono::steady_clock::now();
-      const detail::LoopCorrection correction = detail::correct_loop(map_, *kf, match, four_dof);
-      const auto t1 = std::chrono::steady_clock::now();
+      detail::LoopCorrection correction = detail::correct_loop(map_, *kf, match, four_dof);
       event.correction_ms = ms_since(t0);
       event.fuse_ms = correction.fuse_ms;
-      detail::optimize_essential_graph(map_, correction.graph);
-      tracker_.on_map_corrected(kf->T_cw.inverse() * before);
+      const auto t1 = std::chrono::steady_clock::now();
+      graph_input = std::move(correction.graph);
+      graph = std::make_unique<detail::EssentialGraphSnapshot>(detail::gather_essential_graph(map_, graph_input));
       event.essential_graph_ms = ms_since(t1);
-      consistency_.reset();
-      last_loop_kf_ = kf->id;
-      any_loop_ = true;
+      // Threaded, tracking goes on during the solve: it follows the group's move now. Sequential,
+      // nothing tracks meanwhile and the tracker hears of the whole correction once.
+      if (threaded_) {
+        tracker_.on_map_corrected(kf->T_cw.inverse() * told_tracker);
+        told_tracker = kf->T_cw;
+      }
     }
+  }
+  if (graph) {
+    const detail::EssentialGraphSolution solution = detail::solve_essential_graph(*graph);  // unlocked
+    event.essential_graph_solve_ms = solution.ms;
+    std::lock_guard<std::mutex> lock(map_.mutex());
+    const auto t2 = std::chrono::steady_clock::now();
+    if (!detail::apply_essential_graph(map_, *graph, solution) && map_.keyframes().count(loop) != 0) {
+      // The map moved as a whole meanwhile: the solution is in an old world. The graph's relative
+      // poses are not; it is solved again on the map as it is now, under the lock.
+      for (auto& [corrected_kf, pose] : graph_input.corrected) pose = corrected_kf->T_cw;
+      detail::optimize_essential_graph(map_, graph_input);
+      std::lock_guard<std::mutex> stats_lock(mutex_);
+      ++stats_.essential_graphs_redone;
+    }
+    tracker_.on_map_corrected(kf->T_cw.inverse() * told_tracker);
+    event.essential_graph_ms += ms_since(t2);
+    consistency_.reset();
+    last_loop_kf_ = kf->id;
+    any_loop_ = true;
   }
   mapper_.release();
   if (outcome == Attempt::Done && event.accepted) start_global_ba(loop->id);

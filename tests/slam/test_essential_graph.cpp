@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <random>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -256,6 +257,108 @@ TEST(EssentialGraph, RejectsAMissingLoop) {
   g.input.min_covisibility_weight = -1;
   EXPECT_THROW(detail::essential_graph_edges(g.map, g.input), std::invalid_argument);
   EXPECT_EQ(g.map.epoch(), epoch);
+}
+
+// A point seen from `kf` at `in_camera`, in the map.
+MapPoint* point_of(Map& map, KeyFrame* kf, const Eigen::Vector3d& in_camera, std::mt19937& rng) {
+  MapPoint* p = map.create_point(kf->T_cw.inverse() * in_camera, kf, testing::random_descriptor(rng));
+  map.add(p);
+  return p;
+}
+
+TEST(EssentialGraph, SolvedOnACopyEqualsSolvedOnTheMapBitForBit) {
+  Ring a, b;
+  testing::build_ring(a, 30, {0.002, -0.0015, 0.004}, {0.01, -0.008, 0.006});
+  testing::build_ring(b, 30, {0.002, -0.0015, 0.004}, {0.01, -0.008, 0.006});
+  std::mt19937 rng_a(5), rng_b(5);
+  std::vector<MapPoint*> pa, pb;
+  for (std::size_t k = 0; k < a.kfs.size(); k += 4) {
+    pa.push_back(point_of(a.map, a.kfs[k], {0.3, -0.2, 4.0 + 0.1 * static_cast<double>(k)}, rng_a));
+    pb.push_back(point_of(b.map, b.kfs[k], {0.3, -0.2, 4.0 + 0.1 * static_cast<double>(k)}, rng_b));
+  }
+  detail::optimize_essential_graph(a.map, a.input);
+
+  // b: gathered, then the map's poses and links scrambled while the copy is solved (the solve
+  // must read only the copy), restored before the apply.
+  const detail::EssentialGraphSnapshot snapshot = detail::gather_essential_graph(b.map, b.input);
+  std::vector<Rigid3> saved;
+  for (KeyFrame* kf : b.kfs) {
+    saved.push_back(kf->T_cw);
+    kf->T_cw = Rigid3{};
+  }
+  b.kfs[10]->add_connection(b.kfs[20], 500);
+  const detail::EssentialGraphSolution solution = detail::solve_essential_graph(snapshot);
+  for (std::size_t k = 0; k < b.kfs.size(); ++k) b.kfs[k]->T_cw = saved[k];
+  ASSERT_TRUE(detail::apply_essential_graph(b.map, snapshot, solution));
+  for (std::size_t k = 0; k < a.kfs.size(); ++k) {
+    EXPECT_EQ(a.kfs[k]->T_cw.R, b.kfs[k]->T_cw.R) << "keyframe " << k;
+    EXPECT_EQ(a.kfs[k]->T_cw.t, b.kfs[k]->T_cw.t) << "keyframe " << k;
+  }
+  for (std::size_t i = 0; i < pa.size(); ++i) EXPECT_EQ(pa[i]->position, pb[i]->position) << "point " << i;
+  EXPECT_EQ(a.map.epoch(), b.map.epoch());
+  EXPECT_GT((a.kfs[15]->T_cw.t - a.drifted[15].t).norm(), 0.01);  // it did move
+}
+
+TEST(EssentialGraph, AStaleApplyWritesNothing) {
+  Ring r;
+  testing::build_ring(r, 30, {0.002, -0.0015, 0.004}, {0.01, -0.008, 0.006});
+  std::mt19937 rng(7);
+  MapPoint* p = point_of(r.map, r.kfs[15], {0.3, -0.2, 4.0}, rng);
+  const detail::EssentialGraphSnapshot snapshot = detail::gather_essential_graph(r.map, r.input);
+  const detail::EssentialGraphSolution solution = detail::solve_essential_graph(snapshot);
+  std::vector<Rigid3> before;
+  for (KeyFrame* kf : r.kfs) before.push_back(kf->T_cw);
+  const Eigen::Vector3d point_before = p->position;
+  r.map.bump_epoch();  // the map moved as a whole during the solve
+  const std::uint64_t epoch = r.map.epoch();
+  EXPECT_FALSE(detail::apply_essential_graph(r.map, snapshot, solution));
+  for (std::size_t k = 0; k < r.kfs.size(); ++k) {
+    EXPECT_EQ(r.kfs[k]->T_cw.R, before[k].R);
+    EXPECT_EQ(r.kfs[k]->T_cw.t, before[k].t);
+  }
+  EXPECT_EQ(p->position, point_before);
+  EXPECT_EQ(r.map.epoch(), epoch);
+  // A solution of another snapshot is refused.
+  detail::EssentialGraphSolution wrong = solution;
+  wrong.poses.pop_back();
+  EXPECT_THROW(detail::apply_essential_graph(r.map, snapshot, wrong), std::invalid_argument);
+}
+
+TEST(EssentialGraph, KeyframesMadeDuringTheSolveMoveWithTheirParentOrTheNearestOlder) {
+  Ring r;
+  testing::build_ring(r, 30, {0.002, -0.0015, 0.004}, {0.01, -0.008, 0.006});
+  std::mt19937 rng(9);
+  const detail::EssentialGraphSnapshot snapshot = detail::gather_essential_graph(r.map, r.input);
+  const detail::EssentialGraphSolution solution = detail::solve_essential_graph(snapshot);
+  // Meanwhile: one keyframe local mapping connected (a parent in the graph, not the newest) and
+  // one tracking just made (no parent yet), each with a point of its own.
+  KeyFrame* current = r.input.current_kf;
+  KeyFrame* parent = r.kfs[20];
+  const Rigid3 step{so3_exp({0.0, 0.05, 0.0}), {0.1, 0.0, 0.2}};
+  const auto make = [&](const Rigid3& T_cw) {
+    Frame f(r.map.all_keyframes().size(), 0, current->ctx, current->features);
+    f.T_cw = T_cw;
+    return r.map.create_keyframe(f);
+  };
+  KeyFrame* connected = make(step * parent->T_cw);
+  connected->parent = parent;
+  parent->children.insert(connected);
+  r.map.add(connected);
+  KeyFrame* tracked = make(step * connected->T_cw);
+  const Eigen::Vector3d in_camera(0.3, -0.2, 4.0);
+  MapPoint* p = point_of(r.map, tracked, in_camera, rng);
+  const Rigid3 connected_from_parent = connected->T_cw * parent->T_cw.inverse();
+  const Rigid3 tracked_from_connected = tracked->T_cw * connected->T_cw.inverse();
+
+  ASSERT_TRUE(detail::apply_essential_graph(r.map, snapshot, solution));
+  EXPECT_GT((parent->T_cw.t - snapshot.origin[20].t).norm(), 0.01);  // the parent did move
+  const Rigid3 a = connected->T_cw * parent->T_cw.inverse();
+  EXPECT_LT((a.R - connected_from_parent.R).norm(), 1e-9);
+  EXPECT_LT((a.t - connected_from_parent.t).norm(), 1e-9);
+  const Rigid3 b = tracked->T_cw * connected->T_cw.inverse();
+  EXPECT_LT((b.R - tracked_from_connected.R).norm(), 1e-9);
+  EXPECT_LT((b.t - tracked_from_connected.t).norm(), 1e-9);
+  EXPECT_LT((tracked->T_cw * p->position - in_camera).norm(), 1e-9);
 }
 
 TEST(EssentialGraph, IsDeterministic) {

@@ -5,7 +5,9 @@
 // geometrically (SE(3): bag-of-words matches, Horn in RANSAC, guided matching of the candidate's
 // covisible group, >= 40 inliers), and an accepted loop is corrected: local mapping stopped, the
 // current group moved onto the loop and its duplicates fused, the loop edge added, the essential
-// graph optimized, then a global bundle adjustment (aborted and restarted by a newer loop).
+// graph optimized (solved on a copy without the map's mutex, applied under it with keyframes made
+// meanwhile moved with their parent), then a global bundle adjustment (aborted and restarted by a
+// newer loop).
 //
 // With a CNN global descriptor (--place-recognition cnn, docs/vpr.md) the candidate step is the
 // retriever with the adaptive gate instead of the keyframe database: the descriptor of each
@@ -61,9 +63,11 @@ struct LoopEvent {
   double ms = 0;                    // wall clock of the verification (and correction when accepted)
   // How long the map's mutex (which tracking needs) was held: to copy what the verification
   // reads (the verification itself runs on the copy), and, for an accepted loop, to move the
-  // current group and fuse its points (fuse_ms of it the fusion), and to optimize the essential
-  // graph.
+  // current group and fuse its points (fuse_ms of it the fusion), and to copy the essential graph
+  // and apply its solution.
   double snapshot_ms = 0, correction_ms = 0, fuse_ms = 0, essential_graph_ms = 0;
+  // The essential graph's solve, on a copy without the map's mutex (not in essential_graph_ms).
+  double essential_graph_solve_ms = 0;
 };
 
 // One keyframe's query of the CNN retriever.
@@ -103,6 +107,9 @@ struct LoopClosingStats {
   // Verifications run again because the map moved as a whole (a loop correction, a global BA,
   // the IMU initialization) while they ran on their copy.
   int verifications_redone = 0;
+  // Essential graphs solved again under the lock because the map moved as a whole during their
+  // solve on a copy (the solution was in an old world).
+  int essential_graphs_redone = 0;
   std::vector<LoopEvent> events;
   RetrieverStats retriever;
 };
@@ -155,6 +162,8 @@ class LoopCloser {
   // empty when it has no image or the network gave a zero vector.
   std::vector<float> describe(KeyFrame* kf);
   void record_descriptor_error(const std::string& what);
+  // A new, empty retriever (a new map; with descriptor_ only).
+  void restart_retriever();
   // The retriever's candidates for `kf` (under the map's lock); records the query.
   std::vector<place::KeyframeId> retriever_candidates(const KeyFrame& kf, std::vector<float> descriptor,
                                                       double descriptor_ms);
