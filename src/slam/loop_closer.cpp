@@ -337,7 +337,10 @@ LoopCloser::Attempt LoopCloser::close(KeyFrame* kf, KeyFrame* loop, std::vector<
       const auto t0 = std::chrono::steady_clock::now();
       detail::LoopCorrection correction = detail::correct_loop(map_, *kf, match, four_dof);
       event.correction_ms = ms_since(t0);
+      event.move_ms = correction.move_ms;
+      event.merge_ms = correction.merge_ms;
       event.fuse_ms = correction.fuse_ms;
+      event.connections_ms = correction.connections_ms;
       const auto t1 = std::chrono::steady_clock::now();
       graph_input = std::move(correction.graph);
       graph = std::make_unique<detail::EssentialGraphSnapshot>(detail::gather_essential_graph(map_, graph_input));

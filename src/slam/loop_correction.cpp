@@ -29,6 +29,13 @@ LoopCorrection correct_loop(Map& map, KeyFrame& current, const LoopMatch& match,
   if (!match.accepted || !match.loop) throw std::invalid_argument("correct_loop: the loop was not accepted");
   KeyFrame& loop = *match.loop;
   LoopCorrection out;
+  auto step_start = std::chrono::steady_clock::now();
+  const auto step_ms = [&step_start] {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - step_start).count();
+    step_start = now;
+    return ms;
+  };
   current.update_connections();
 
   Rigid3 T_new_old = match.T_cw.inverse() * current.T_cw;
@@ -60,6 +67,7 @@ LoopCorrection correct_loop(Map& map, KeyFrame& current, const LoopMatch& match,
       }
   }
   for (MapPoint* p : moved) p->update_normal_and_depth(current.ctx->scales);
+  out.move_ms = step_ms();
 
   // The verified matches: the loop's point takes the place of the current keyframe's.
   for (std::size_t j = 0; j < match.matches.size() && j < current.points.size(); ++j) {
@@ -79,6 +87,8 @@ LoopCorrection correct_loop(Map& map, KeyFrame& current, const LoopMatch& match,
     }
   }
 
+  out.merge_ms = step_ms();
+
   for (KeyFrame* kf : group) neighbours_before[kf] = kf->covisibles();
   // The points the loop side sees, fused into every keyframe of the corrected group.
   std::vector<MapPoint*> loop_points;
@@ -89,9 +99,9 @@ LoopCorrection correct_loop(Map& map, KeyFrame& current, const LoopMatch& match,
   for (const KeyFrame* kf : loop_group)
     for (MapPoint* p : kf->points)
       if (p && !p->bad && seen.insert(p).second) loop_points.push_back(p);
-  const auto fuse_start = std::chrono::steady_clock::now();
+  const double gather_ms = step_ms();
   for (KeyFrame* kf : group) out.fused += fuse(*kf, loop_points, kFuseWindow);
-  out.fuse_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - fuse_start).count();
+  out.fuse_ms = step_ms();
 
   // New links: those the fusion created, to keyframes outside the group.
   for (KeyFrame* kf : group) {
@@ -103,6 +113,7 @@ LoopCorrection correct_loop(Map& map, KeyFrame& current, const LoopMatch& match,
       if (!other->bad && !members.count(other) && !old_links.count(other)) links.insert(other);
     if (!links.empty()) out.graph.new_connections[kf] = std::move(links);
   }
+  out.connections_ms = gather_ms + step_ms();
   current.loop_edges.insert(&loop);
   loop.loop_edges.insert(&current);
   out.graph.loop_kf = &loop;

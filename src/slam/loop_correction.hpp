@@ -12,7 +12,9 @@ struct LoopCorrection {
   EssentialGraphInput graph;  // what the essential-graph optimization needs
   Rigid3 T_new_old;           // the group's move: corrected world <- old world
   int fused = 0;              // duplicates replaced by the loop side's points
-  double fuse_ms = 0;         // wall time of fusing the loop side's points into the group
+  // Wall time of its steps: moving the group and its points, merging the verified matches,
+  // fusing the loop side's points into the group, updating the group's connections.
+  double move_ms = 0, merge_ms = 0, fuse_ms = 0, connections_ms = 0;
 };
 
 // `four_dof`: stereo-inertial with the IMU initialized; the move keeps gravity (yaw and translation

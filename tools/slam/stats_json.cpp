@@ -80,6 +80,7 @@ void write_stats_json(const std::filesystem::path& file, const SlamOptions& opti
                      {"bow_matches", e.bow_matches}, {"ransac_inliers", e.ransac_inliers}, {"inliers", e.inliers},
                      {"jump_m", e.jump_m}, {"implausible", e.implausible}, {"accepted", e.accepted}, {"ms", e.ms},
                      {"snapshot_ms", e.snapshot_ms}, {"correction_ms", e.correction_ms}, {"fuse_ms", e.fuse_ms},
+                     {"move_ms", e.move_ms}, {"merge_ms", e.merge_ms}, {"connections_ms", e.connections_ms},
                      {"essential_graph_ms", e.essential_graph_ms},
                      {"essential_graph_solve_ms", e.essential_graph_solve_ms}});
   // --place-recognition: the CNN retriever's queries and the gate's thresholds.

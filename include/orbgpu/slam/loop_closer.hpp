@@ -66,6 +66,10 @@ struct LoopEvent {
   // current group and fuse its points (fuse_ms of it the fusion), and to copy the essential graph
   // and apply its solution.
   double snapshot_ms = 0, correction_ms = 0, fuse_ms = 0, essential_graph_ms = 0;
+  // The correction's other steps (in correction_ms): moving the group and its points, merging the
+  // verified matches into the current keyframe, and the group's connections (listed before the
+  // fusion with the loop side's points gathered, updated after it, the new links found).
+  double move_ms = 0, merge_ms = 0, connections_ms = 0;
   // The essential graph's solve, on a copy without the map's mutex (not in essential_graph_ms).
   double essential_graph_solve_ms = 0;
 };
