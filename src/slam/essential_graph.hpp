@@ -96,8 +96,8 @@ bool apply_essential_graph(Map& map, const EssentialGraphSnapshot& snapshot, con
 // gather, solve and apply at once: call with the map mutex held and local mapping stopped. Every
 // active keyframe pose is optimized over the essential graph (spanning tree, loop edges,
 // covisibility >= min weight, new connections) and each map point moves with its reference
-// keyframe; the loop keyframe and the map's root stay fixed. Throws as essential_graph_edges,
-// before changing anything.
+// keyframe; the loop keyframe and the map's root stay fixed. Bumps the map epoch. Throws as
+// essential_graph_edges, before changing anything.
 EssentialGraphResult optimize_essential_graph(Map& map, const EssentialGraphInput& input);
 
 }  // namespace orbgpu::slam::detail
