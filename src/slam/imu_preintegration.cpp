@@ -30,6 +30,12 @@ bool same_noise(const ImuNoise& a, const ImuNoise& b) {
          a.accel_noise_density == b.accel_noise_density && a.accel_random_walk == b.accel_random_walk;
 }
 
+// Equal up to rounding: a replay on another machine or compiler may differ in the last bits.
+template <typename M>
+bool replays_to(const M& stored, const M& replayed) {
+  return (stored - replayed).norm() <= 1e-6 * std::max(stored.norm(), replayed.norm());
+}
+
 }  // namespace
 
 ImuPreintegration::ImuPreintegration(const ImuBias& linearization_bias, const ImuNoise& noise, ImuIntegration scheme)
@@ -236,6 +242,46 @@ NavState ImuPreintegration::predict(const NavState& start) const {
   end.p_wb = start.p_wb + start.v_wb * dt_ + 0.5 * g * dt_ * dt_ + start.R_wb * delta_position(start.bias);
   end.bias = start.bias;
   return end;
+}
+
+ImuPreintegration::Stored ImuPreintegration::stored() const {
+  return {bias_, noise_, scheme_, report_.samples_inside, report_.largest_gap_s, steps_, dt_,
+          dR_, JRg_, JVg_, JVa_, JPg_, JPa_, dV_, dP_, C_};
+}
+
+ImuPreintegration ImuPreintegration::restore(const Stored& s) {
+  if (s.scheme != ImuIntegration::OrbSlam3 && s.scheme != ImuIntegration::MidRotation)
+    throw std::invalid_argument("IMU preintegration: unknown integration scheme");
+  if (s.samples_inside < 0) throw std::invalid_argument("IMU preintegration: a negative sample count");
+  if (!(s.largest_gap_s >= 0) || !std::isfinite(s.largest_gap_s))
+    throw std::invalid_argument("IMU preintegration: the largest gap is not a finite duration");
+  ImuPreintegration out(s.bias, s.noise, s.scheme);
+  for (const Step& step : s.steps) out.integrate(step.accel, step.gyro, step.dt);
+  const auto check = [](bool same, const char* what) {
+    if (!same) throw std::invalid_argument(std::string("IMU preintegration: the stored ") + what + " is not what its steps integrate to");
+  };
+  check(std::isfinite(s.dt) && std::abs(s.dt - out.dt_) <= 1e-6 * std::max(std::abs(s.dt), out.dt_), "interval length");
+  check(replays_to(s.dR, out.dR_), "rotation delta");
+  check(replays_to(s.dV, out.dV_), "velocity delta");
+  check(replays_to(s.dP, out.dP_), "position delta");
+  check(replays_to(s.JRg, out.JRg_) && replays_to(s.JVg, out.JVg_) && replays_to(s.JVa, out.JVa_) &&
+            replays_to(s.JPg, out.JPg_) && replays_to(s.JPa, out.JPa_),
+        "bias Jacobian");
+  check(replays_to(s.C, out.C_), "covariance");
+  // The stored bits, so that a loaded interval is the saved one exactly.
+  out.dt_ = s.dt;
+  out.dR_ = s.dR;
+  out.dV_ = s.dV;
+  out.dP_ = s.dP;
+  out.JRg_ = s.JRg;
+  out.JVg_ = s.JVg;
+  out.JVa_ = s.JVa;
+  out.JPg_ = s.JPg;
+  out.JPa_ = s.JPa;
+  out.C_ = s.C;
+  out.report_.samples_inside = s.samples_inside;
+  out.report_.largest_gap_s = s.largest_gap_s;
+  return out;
 }
 
 }  // namespace orbgpu::slam

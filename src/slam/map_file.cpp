@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "byte_codec.hpp"
+#include "orbgpu/slam/imu_preintegration.hpp"
 #include "orbgpu/slam/keyframe.hpp"
 #include "orbgpu/slam/map_point.hpp"
 
@@ -30,12 +31,15 @@ constexpr std::uint32_t kRigTag = 0x20474952;        // "RIG "
 constexpr std::uint32_t kKeyframesTag = 0x4d52464b;  // "KFRM"
 constexpr std::uint32_t kPointsTag = 0x5354504d;     // "MPTS"
 constexpr std::uint32_t kInertialTag = 0x20554d49;   // "IMU " (version 2, stereo-inertial maps)
-constexpr std::uint32_t kSections = 3;               // and the inertial one where a run has it
+constexpr std::uint32_t kChainTag = 0x4e484349;      // "ICHN" (version 3, with the inertial one)
+constexpr std::uint32_t kSections = 3;               // and the inertial ones where a run has them
 // Smallest encodings, which bound the counts a reader accepts.
 constexpr std::size_t kKeypointBytes = 7 * 4 + kDescriptorBytes + 4 + 4 + 8;
 constexpr std::size_t kKeyframeMinBytes = 8 + 8 + 8 + 12 * 8 + 1 + 8 + 4 + 1 + 21 * 8 + 4;
 constexpr std::size_t kPointMinBytes = 8 + 6 * 8 + kDescriptorBytes + 2 * 8 + 8 + 8 + 4 + 4 + 4;
 constexpr std::size_t kObservationBytes = 8 + 4;
+constexpr std::size_t kChainLinkMinBytes = 8 + 1;
+constexpr std::size_t kImuStepBytes = 7 * 8;
 
 std::string describe(double v) {
   std::ostringstream s;
@@ -146,6 +150,44 @@ void put_inertial(ByteWriter& w, const InertialMapState& s) {
   w.i64(s.initialized_at_ns);
   put_vector(w, s.bias.gyro);
   put_vector(w, s.bias.accel);
+}
+
+void put_preintegration(ByteWriter& w, const ImuPreintegration& p) {
+  const ImuPreintegration::Stored s = p.stored();
+  put_vector(w, s.bias.gyro);
+  put_vector(w, s.bias.accel);
+  for (const double v : {s.noise.rate_hz, s.noise.gyro_noise_density, s.noise.gyro_random_walk,
+                         s.noise.accel_noise_density, s.noise.accel_random_walk})
+    w.f64(v);
+  w.u8(s.scheme == ImuIntegration::MidRotation ? 1 : 0);
+  w.i32(s.samples_inside);
+  w.f64(s.largest_gap_s);
+  w.f64(s.dt);
+  put_matrix(w, s.dR);
+  put_vector(w, s.dV);
+  put_vector(w, s.dP);
+  for (const Eigen::Matrix3d* m : {&s.JRg, &s.JVg, &s.JVa, &s.JPg, &s.JPa}) put_matrix(w, *m);
+  for (int r = 0; r < 15; ++r)
+    for (int c = 0; c < 15; ++c) w.f64(s.C(r, c));
+  w.u32(static_cast<std::uint32_t>(s.steps.size()));
+  for (const ImuPreintegration::Step& step : s.steps) {
+    put_vector(w, step.accel);
+    put_vector(w, step.gyro);
+    w.f64(step.dt);
+  }
+}
+
+// The inertial chain of the saved keyframes, in their order: each one's previous keyframe in time
+// (where that one is saved too) and the IMU preintegrated from it (where the run had one).
+void put_chain(ByteWriter& w, const std::vector<const KeyFrame*>& kfs, const std::vector<std::uint64_t>& kf_ids) {
+  w.u32(static_cast<std::uint32_t>(kfs.size()));
+  for (const KeyFrame* kf : kfs) {
+    const std::uint64_t previous = kf->previous ? compact(kf_ids, kf->previous->id) : kNone;
+    w.u64(previous);
+    const bool measured = previous != kNone && kf->imu_from_previous;
+    w.u8(measured ? 1 : 0);
+    if (measured) put_preintegration(w, *kf->imu_from_previous);
+  }
 }
 
 void put_section(ByteWriter& payload, std::uint32_t tag, const ByteWriter& contents) {
@@ -314,6 +356,90 @@ InertialMapState get_inertial(ByteReader& r) {
   return s;
 }
 
+struct StoredLink {
+  std::uint64_t previous = kNone;
+  std::shared_ptr<ImuPreintegration> preintegration;
+};
+
+// `what` names the interval in the messages; a read that fails names the field it was in.
+std::shared_ptr<ImuPreintegration> get_preintegration(ByteReader& r, const std::string& what) {
+  ImuPreintegration::Stored s;
+  const char* field = "linearization bias";
+  try {
+    s.bias.gyro = get_vector(r);
+    s.bias.accel = get_vector(r);
+    field = "noise model";
+    s.noise.rate_hz = r.f64();
+    s.noise.gyro_noise_density = r.f64();
+    s.noise.gyro_random_walk = r.f64();
+    s.noise.accel_noise_density = r.f64();
+    s.noise.accel_random_walk = r.f64();
+    field = "integration scheme";
+    const std::uint8_t scheme = r.u8();
+    if (scheme > 1) r.fail(what + " has integration scheme " + std::to_string(scheme) + " (0 or 1)");
+    s.scheme = scheme == 1 ? ImuIntegration::MidRotation : ImuIntegration::OrbSlam3;
+    field = "sample report";
+    s.samples_inside = r.i32();
+    s.largest_gap_s = r.f64();
+    field = "deltas";
+    s.dt = r.f64();
+    s.dR = get_matrix(r);
+    s.dV = get_vector(r);
+    s.dP = get_vector(r);
+    field = "bias Jacobians";
+    for (Eigen::Matrix3d* m : {&s.JRg, &s.JVg, &s.JVa, &s.JPg, &s.JPa}) *m = get_matrix(r);
+    field = "covariance";
+    for (int row = 0; row < 15; ++row)
+      for (int c = 0; c < 15; ++c) s.C(row, c) = r.f64();
+    field = "steps";
+    s.steps.resize(r.count(kImuStepBytes, "IMU step"));
+    for (ImuPreintegration::Step& step : s.steps) {
+      step.accel = get_vector(r);
+      step.gyro = get_vector(r);
+      step.dt = r.f64();
+    }
+  } catch (DecodeError& e) {
+    if (e.reason.rfind(what, 0) != 0) e.reason = what + ", its " + field + ": " + e.reason;
+    throw;
+  }
+  try {
+    return std::make_shared<ImuPreintegration>(ImuPreintegration::restore(s));
+  } catch (const std::invalid_argument& e) {
+    r.fail(what + " is invalid (" + e.what() + ")");
+  }
+}
+
+// The chain section: for each of the `keyframes` keyframes, in order, its previous keyframe
+// (kNone: none) and whether the IMU between them follows, then that preintegration.
+std::vector<StoredLink> get_chain(ByteReader& r, std::size_t keyframes) {
+  const std::size_t n = r.count(kChainLinkMinBytes, "IMU chain link");
+  if (n != keyframes)
+    r.fail("the IMU chain has " + std::to_string(n) + " keyframes, the map " + std::to_string(keyframes));
+  std::vector<StoredLink> links(n);
+  std::vector<bool> has_next(n, false);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::string name = "keyframe " + std::to_string(k) + " of the IMU chain";
+    StoredLink& link = links[k];
+    try {
+      link.previous = r.u64();
+      if (link.previous != kNone && link.previous >= k)
+        r.fail(name + " follows keyframe " + std::to_string(link.previous) + ", which is not an earlier one");
+      if (link.previous != kNone && has_next[link.previous])
+        r.fail(name + " follows keyframe " + std::to_string(link.previous) + ", which another keyframe follows");
+      if (link.previous != kNone) has_next[link.previous] = true;
+      const bool measured = r.flag();
+      if (measured && link.previous == kNone) r.fail(name + " has an IMU preintegration but no previous keyframe");
+      if (measured)
+        link.preintegration = get_preintegration(r, "the IMU preintegration of keyframe " + std::to_string(k) +
+                                                        " (from keyframe " + std::to_string(link.previous) + ")");
+    } catch (DecodeError& e) {
+      if (e.reason.rfind(name, 0) != 0 && e.reason.rfind("the IMU preintegration", 0) != 0) e.reason = name + ": " + e.reason;
+      throw;
+    }
+  }
+  return links;
+}
+
 // The contents of the next section, which must be `tag`.
 ByteReader section(ByteReader& r, std::uint32_t tag, const char* name) {
   const std::uint32_t found = r.u32();
@@ -374,6 +500,12 @@ MapFileSummary build(ByteReader& payload, std::uint32_t sections, const std::sha
     ByteReader imu = section(payload, kInertialTag, "inertial");
     inertial = get_inertial(imu);
     expect_end(imu, "inertial");
+  }
+  std::vector<StoredLink> chain;
+  if (sections > kSections + 1) {
+    ByteReader links = section(payload, kChainTag, "IMU chain");
+    chain = get_chain(links, n_kf);
+    expect_end(links, "IMU chain");
   }
   if (payload.remaining() != 0) payload.fail("unknown data after the last section");
 
@@ -436,6 +568,12 @@ MapFileSummary build(ByteReader& payload, std::uint32_t sections, const std::sha
       keyframes[k]->parent = keyframes[stored_kfs[k].parent];
       keyframes[stored_kfs[k].parent]->children.insert(keyframes[k]);
     }
+  for (std::size_t k = 0; k < chain.size(); ++k)
+    if (chain[k].previous != kNone) {
+      keyframes[k]->previous = keyframes[chain[k].previous];
+      keyframes[chain[k].previous]->next = keyframes[k];
+      keyframes[k]->imu_from_previous = std::move(chain[k].preintegration);
+    }
   for (std::size_t k = 0; k < n_kf; ++k)
     for (const std::uint64_t other : stored_kfs[k].loop_edges) {
       keyframes[k]->loop_edges.insert(keyframes[other]);
@@ -491,15 +629,17 @@ MapFileSummary save_map(const Map& map, const FrameContext& context, const std::
   put_section(payload, kKeyframesTag, keyframes);
   put_section(payload, kPointsTag, map_points);
   if (inertial) {
-    ByteWriter imu;
+    ByteWriter imu, chain;
     put_inertial(imu, *inertial);
     put_section(payload, kInertialTag, imu);
+    put_chain(chain, kfs, kf_ids);
+    put_section(payload, kChainTag, chain);
   }
 
   ByteWriter header;
   header.raw(kMagic, sizeof kMagic);
   header.u32(kMapFormatVersion);
-  header.u32(inertial ? kSections + 1 : kSections);
+  header.u32(inertial ? kSections + 2 : kSections);
   header.u64(payload.bytes().size());
   header.u64(detail::fnv1a64(payload.bytes().data(), payload.bytes().size()));
 
@@ -547,11 +687,12 @@ MapFileSummary load_map(const std::filesystem::path& file, std::shared_ptr<const
                                  std::to_string(kMapFormatVersion) + "): update orbgpu");
   if (version == 0) throw MapFileError(file, "has format version 0, which does not exist");
   const std::uint32_t sections = header.u32();
-  const std::uint32_t most = version >= 2 ? kSections + 1 : kSections;
-  if (sections < kSections || sections > most)
+  // Version 1: three sections; 2: and the inertial state; 3: and the inertial state with the IMU chain.
+  const std::uint32_t inertial_sections = version == 1 ? kSections : version == 2 ? kSections + 1 : kSections + 2;
+  if (sections != kSections && sections != inertial_sections)
     throw MapFileError(file, "announces " + std::to_string(sections) + " sections, version " + std::to_string(version) +
-                                 " has " + (most > kSections ? std::to_string(kSections) + " or " : std::string()) +
-                                 std::to_string(most));
+                                 " has " + (inertial_sections > kSections ? std::to_string(kSections) + " or " : std::string()) +
+                                 std::to_string(inertial_sections));
   const std::uint64_t length = header.u64();
   const std::uint64_t checksum = header.u64();
   const std::size_t available = bytes.size() - kHeaderBytes;

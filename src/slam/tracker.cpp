@@ -46,6 +46,7 @@ void Tracker::reset() {
   chain_broken_ = false;
   reference_ = nullptr;
   last_keyframe_ = nullptr;
+  loaded_chain_end_ = nullptr;
   local_keyframes_.clear();
   local_points_.clear();
   temporary_points_.clear();
@@ -59,6 +60,7 @@ void Tracker::start_in_loaded_map(bool localization_only) {
   state_ = TrackingState::Relocalizing;
   lost_since_next_frame_ = true;
   localization_only_ = localization_only;
+  loaded_chain_end_ = map_.keyframes().empty() ? nullptr : *map_.keyframes().rbegin();
 }
 
 TrackResult Tracker::track(Frame frame, bool local_mapping_idle, int queued_keyframes) {
@@ -535,14 +537,17 @@ KeyFrame* Tracker::create_keyframe() {
   if (config_.inertial) {
     kf->nav = current_.nav;
     kf->has_nav = imu_initialized_ && current_.has_nav;
-    kf->previous = last_keyframe_;
-    if (last_keyframe_) last_keyframe_->next = kf;
+    KeyFrame* previous = last_keyframe_ ? last_keyframe_ : loaded_chain_end_;
+    if (previous && previous->bad) previous = nullptr;
+    kf->previous = previous;
+    if (previous) previous->next = kf;
     if (since_keyframe_ && !chain_broken_) kf->imu_from_previous = std::make_shared<ImuPreintegration>(*since_keyframe_);
     since_keyframe_.reset();
     chain_broken_ = false;
   }
   if (relocalizer_) relocalizer_->add(*kf);
   last_keyframe_ = kf;
+  loaded_chain_end_ = nullptr;
   last_keyframe_frame_id_ = current_.id;
   return kf;
 }

@@ -246,17 +246,55 @@ def map_payload():
     return payload
 
 
-def seeds_map():
-    payload = map_payload()
+def one_step_preintegration():
+    """The IMU preintegrated over one step whose gyro equals the gyro bias (no rotation), in the
+    chain section's layout: then the deltas, Jacobians and covariance the reader recomputes from
+    the step are short closed forms (src/slam/imu_preintegration.cpp's propagate with dR = I)."""
+    bg, ba = (0.001, -0.002, 0.003), (-0.04, 0.05, 0.06)
+    rate, gnd, grw, andn, arw = 200.0, 1.7e-4, 1.9393e-5, 2.0e-3, 3.0e-3
+    accel, dt = (0.3, -0.2, 9.81), 0.005
+    acc = [accel[i] - ba[i] for i in range(3)]
+    g2, a2 = (gnd * rate ** 0.5) ** 2, (andn * rate ** 0.5) ** 2
+    eye = lambda f: [f, 0, 0, 0, f, 0, 0, 0, f]
+    cov = [[0.0] * 15 for _ in range(15)]
+    for i in range(3):
+        cov[i][i] = dt * dt * g2
+        cov[3 + i][3 + i] = dt * dt * a2
+        cov[6 + i][3 + i] = cov[3 + i][6 + i] = 0.5 * dt ** 3 * a2
+        cov[6 + i][6 + i] = 0.25 * dt ** 4 * a2
+        cov[9 + i][9 + i] = grw * grw * dt
+        cov[12 + i][12 + i] = arw * arw * dt
+    out = struct.pack("<6d", *bg, *ba) + struct.pack("<5d", rate, gnd, grw, andn, arw)
+    out += struct.pack("<Bid", 0, 1, dt) + struct.pack("<d", dt)
+    out += struct.pack("<9d", *eye(1.0)) + struct.pack("<3d", *[a * dt for a in acc])
+    out += struct.pack("<3d", *[0.5 * a * dt * dt for a in acc])
+    out += struct.pack("<9d", *eye(-dt)) + struct.pack("<9d", *eye(0.0)) + struct.pack("<9d", *eye(-dt))
+    out += struct.pack("<9d", *eye(0.0)) + struct.pack("<9d", *eye(-0.5 * dt * dt))
+    out += b"".join(struct.pack("<15d", *row) for row in cov)
+    out += struct.pack("<I", 1) + struct.pack("<7d", *accel, *bg, dt)
+    return out
+
+
+def seal(version, sections, payload):
     h = 0xcbf29ce484222325
     for c in payload:
         h = ((h ^ c) * 0x100000001b3) % 2**64
-    whole = b"ORBGPUMP" + struct.pack("<IIQQ", 2, 3, len(payload), h) + payload
-    put("map_file", "file", b"\x00" + whole)
+    return b"ORBGPUMP" + struct.pack("<IIQQ", version, sections, len(payload), h) + payload
+
+
+def seeds_map():
+    payload = map_payload()
+    put("map_file", "file", b"\x00" + seal(2, 3, payload))
     put("map_file", "payload", b"\x01" + payload)  # the harness adds the header
     # The inertial section of a stereo-inertial map (version 2): initialized, one refinement.
     state = struct.pack("<BIq6d", 1, 1, 1250000000, 0.001, -0.002, 0.003, -0.04, 0.05, 0.06)
-    put("map_file", "payload_inertial", b"\x02" + payload + struct.pack("<IQ", 0x20554d49, len(state)) + state)
+    inertial = struct.pack("<IQ", 0x20554d49, len(state)) + state
+    put("map_file", "file_inertial_v2", b"\x00" + seal(2, 4, payload + inertial))
+    # Version 3 adds the IMU chain: keyframe 1 follows keyframe 0 with one IMU step between them.
+    links = struct.pack("<I", 2) + struct.pack("<QB", 2**64 - 1, 0) + struct.pack("<QB", 0, 1) + one_step_preintegration()
+    chain = struct.pack("<IQ", 0x4e484349, len(links)) + links
+    put("map_file", "file_inertial_v3", b"\x00" + seal(3, 5, payload + inertial + chain))
+    put("map_file", "payload_inertial", b"\x02" + payload + inertial + chain)  # the harness adds the header
 
 
 if __name__ == "__main__":

@@ -1,7 +1,8 @@
 // Fuzzes the map-file reader of orbgpu_slam (load_map, docs/slam.md "Map reuse"). The first byte
 // picks the mode: 0, the rest is a whole file; 1 and 2, the rest is a payload to which the harness
-// adds a valid header (magic, this build's version, 3 or 4 sections (with the inertial one),
-// length and checksum), so that the sections' decoding and the cross-checks are reached. Every input loads or throws MapFileError.
+// adds a valid header (magic, this build's version, 3 or 5 sections (with the inertial state and
+// the IMU chain), length and checksum), so that the sections' decoding and the cross-checks are
+// reached. Every input loads or throws MapFileError.
 // A map that loads has the announced size, its links agree both ways, and it saves to a file
 // that loads and saves again to the same bytes.
 #include <fstream>
@@ -76,8 +77,8 @@ int map_file(const std::uint8_t* data, std::size_t size) {
   ByteReader in(data, size);
   const int mode = in.byte() % 3;
   const std::string rest(in.rest());
-  // Modes 1 and 2: camera, keyframes and map points, and the inertial section in mode 2.
-  const std::filesystem::path file = ScratchDir::write("map", mode == 0 ? rest : sealed(rest, mode == 1 ? 3 : 4));
+  // Modes 1 and 2: camera, keyframes and map points, and the inertial sections in mode 2.
+  const std::filesystem::path file = ScratchDir::write("map", mode == 0 ? rest : sealed(rest, mode == 1 ? 3 : 5));
   slam::Map map;
   slam::MapFileSummary summary;
   try {

@@ -12,6 +12,8 @@
 #include "harnesses.hpp"
 #ifdef ORBGPU_FUZZ_HAS_SLAM
 #include "fuzz_support.hpp"
+#include "orbgpu/slam/imu_preintegration.hpp"
+#include "orbgpu/slam/keyframe.hpp"
 #include "orbgpu/slam/map_file.hpp"
 #endif
 
@@ -87,26 +89,49 @@ TEST(MapFileSeed, LoadsAndSavesToItsOwnBytes) {
   const slam::MapFileSummary s = slam::load_map(file, ctx, map);
   EXPECT_EQ(s.keyframes, 2u);
   EXPECT_EQ(s.points, 4u);
+  // Saved again: the same file as this build's version (the seed is a version-2 file).
   const std::filesystem::path again = ScratchDir::write("seed-again.map", "");
   slam::save_map(map, c, again);
-  const std::vector<std::uint8_t> saved = read_bytes(again);
+  std::vector<std::uint8_t> saved = read_bytes(again);
+  ASSERT_EQ(saved.size() + 1, seed.size());
+  EXPECT_EQ(seed[1 + 8], 2);
+  EXPECT_EQ(saved[8], slam::kMapFormatVersion);
+  saved[8] = 2;
   EXPECT_TRUE(std::equal(saved.begin(), saved.end(), seed.begin() + 1, seed.end()));
 
-  // The inertial payload seed under the header the harness gives it (4 sections): saved with its
-  // state, it is that seed's payload again.
+  // The version-2 stereo-inertial seed: the inertial state, no IMU chain.
+  const std::vector<std::uint8_t> v2 =
+      read_bytes(std::filesystem::path(ORBGPU_FUZZ_CORPUS_DIR) / "map_file" / "seed_file_inertial_v2");
+  ASSERT_GT(v2.size(), 1u);
+  slam::Map v2_map;
+  const slam::MapFileSummary s2 =
+      slam::load_map(ScratchDir::write("seed-v2.map", std::string(v2.begin() + 1, v2.end())), ctx, v2_map);
+  ASSERT_TRUE(s2.inertial.has_value());
+  EXPECT_EQ(s2.inertial->refinements, 1);
+  for (const slam::KeyFrame* kf : v2_map.keyframes()) EXPECT_EQ(kf->previous, nullptr);
+
+  // The version-3 seed with the IMU chain (one step from keyframe 0 to 1) loads and saves to its
+  // own bytes; the inertial payload seed is its payload (the harness adds the header, 5 sections).
+  const std::vector<std::uint8_t> v3 =
+      read_bytes(std::filesystem::path(ORBGPU_FUZZ_CORPUS_DIR) / "map_file" / "seed_file_inertial_v3");
+  ASSERT_GT(v3.size(), 33u);
+  slam::Map v3_map;
+  const slam::MapFileSummary s3 =
+      slam::load_map(ScratchDir::write("seed-v3.map", std::string(v3.begin() + 1, v3.end())), ctx, v3_map);
+  ASSERT_TRUE(s3.inertial.has_value());
+  const slam::KeyFrame* second = *v3_map.keyframes().rbegin();
+  ASSERT_NE(second->previous, nullptr);
+  EXPECT_EQ(second->previous->id, 0u);
+  ASSERT_NE(second->imu_from_previous, nullptr);
+  EXPECT_EQ(second->imu_from_previous->steps().size(), 1u);
+  slam::save_map(v3_map, c, again, s3.inertial);
+  const std::vector<std::uint8_t> with_chain = read_bytes(again);
+  EXPECT_TRUE(std::equal(with_chain.begin(), with_chain.end(), v3.begin() + 1, v3.end()));
   const std::vector<std::uint8_t> inertial =
       read_bytes(std::filesystem::path(ORBGPU_FUZZ_CORPUS_DIR) / "map_file" / "seed_payload_inertial");
   ASSERT_GT(inertial.size(), 1u);
-  ASSERT_EQ(inertial[0], 2) << "the mode with the inertial section";
-  slam::save_map(map, c, again, slam::InertialMapState{true, 1, 1250000000, {{0.001, -0.002, 0.003}, {-0.04, 0.05, 0.06}}});
-  const std::vector<std::uint8_t> with_state = read_bytes(again);
-  ASSERT_GT(with_state.size(), 32u);
-  EXPECT_EQ(with_state[12], 4) << "four sections";
-  EXPECT_TRUE(std::equal(with_state.begin() + 32, with_state.end(), inertial.begin() + 1, inertial.end()));
-  slam::Map again_map;
-  const slam::MapFileSummary t = slam::load_map(again, ctx, again_map);
-  ASSERT_TRUE(t.inertial.has_value());
-  EXPECT_EQ(t.inertial->refinements, 1);
+  ASSERT_EQ(inertial[0], 2) << "the mode with the inertial sections";
+  EXPECT_TRUE(std::equal(inertial.begin() + 1, inertial.end(), v3.begin() + 1 + 32, v3.end()));
 }
 #endif
 

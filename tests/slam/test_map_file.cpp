@@ -1,11 +1,14 @@
 // Map files (map_file.hpp): a synthetic map saved, loaded and saved again byte for byte; bad
 // files (missing, empty, truncated, corrupt, foreign, newer, another calibration) are clear
-// errors that leave the map empty; a failed save keeps the file it would have replaced.
+// errors that leave the map empty; a failed save keeps the file it would have replaced. The
+// stereo-inertial IMU chain (version 3) comes back as saved and feeds inertial local BA.
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <random>
 #include <string>
@@ -14,7 +17,10 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include "inertial_ba_terms.hpp"
+#include "orbgpu/slam/imu_preintegration.hpp"
 #include "orbgpu/slam/keyframe.hpp"
+#include "orbgpu/slam/local_bundle_adjustment.hpp"
 #include "orbgpu/slam/map.hpp"
 #include "orbgpu/slam/map_file.hpp"
 #include "orbgpu/slam/map_point.hpp"
@@ -25,6 +31,27 @@ namespace {
 
 namespace fs = std::filesystem;
 using Bytes = std::vector<unsigned char>;
+
+// The IMU preintegrated over `seconds` of a 200 Hz stream of smooth made-up samples (the
+// interval's ends fall between samples, so both are interpolated).
+ImuPreintegration preintegrated(std::mt19937& rng, double seconds, ImuIntegration scheme) {
+  std::uniform_real_distribution<double> phase(0, 6.28);
+  const double a = phase(rng), b = phase(rng);
+  ImuMeasurements samples;
+  for (int i = 0; i * 0.005 < seconds + 0.01; ++i) {
+    const double t = i * 0.005;
+    ImuMeasurement m;
+    m.timestamp_ns = static_cast<std::int64_t>(i) * 5'000'000;
+    m.gyro = {0.2 * std::sin(3 * t + a), 0.1 * std::cos(2 * t + b), 0.05};
+    m.accel = {0.5 * std::sin(4 * t + b), 0.3 * std::cos(t + a), 9.81 + 0.2 * std::sin(5 * t)};
+    samples.push_back(m);
+  }
+  ImuBias bias;
+  bias.gyro = {0.001, -0.002, 0.0005};
+  bias.accel = {0.01, 0.02, -0.03};
+  return ImuPreintegration::from_samples(samples, 2'000'000, static_cast<std::int64_t>(seconds * 1e9) + 2'000'000, bias,
+                                         ImuNoise{}, scheme);
+}
 
 // Four keyframes along a line seeing one set of points, a spanning tree, stereo and mono keypoints.
 struct MapScene {
@@ -47,7 +74,7 @@ void build(MapScene& s, unsigned seed) {
     f.T_cw = T;
     KeyFrame* kf = s.map.create_keyframe(f);
     kf->is_root = k == 0;
-    kf->has_nav = k == 3;
+    kf->has_nav = k > 0;
     kf->nav.v_wb = {0.1 * k, 0.2, 0.3};
     kfs.push_back(kf);
     for (std::size_t i = 0; i < obs.size(); ++i) {
@@ -72,6 +99,21 @@ void build(MapScene& s, unsigned seed) {
   // A closed loop between the last keyframe and the first.
   kfs.back()->loop_edges.insert(kfs.front());
   kfs.front()->loop_edges.insert(kfs.back());
+  // The inertial chain: keyframe 1 follows the root with no IMU between them (as after a
+  // relocalization), 2 and 3 with the IMU preintegrated from the one before; 3's interval was
+  // re-integrated at a newer bias and appended to, as local BA and culling do.
+  for (int k = 1; k < 4; ++k) {
+    kfs[static_cast<std::size_t>(k)]->previous = kfs[static_cast<std::size_t>(k - 1)];
+    kfs[static_cast<std::size_t>(k - 1)]->next = kfs[static_cast<std::size_t>(k)];
+  }
+  kfs[2]->imu_from_previous = std::make_shared<ImuPreintegration>(preintegrated(rng, 0.3, ImuIntegration::OrbSlam3));
+  auto third = std::make_shared<ImuPreintegration>(preintegrated(rng, 0.2, ImuIntegration::MidRotation));
+  ImuBias newer;
+  newer.gyro = {0.004, 0.001, -0.002};
+  newer.accel = {-0.05, 0.01, 0.02};
+  third->reintegrate(newer);
+  third->append(preintegrated(rng, 0.1, ImuIntegration::MidRotation));
+  kfs[3]->imu_from_previous = std::move(third);
 }
 
 Bytes read_bytes(const fs::path& p) {
@@ -102,6 +144,60 @@ InertialMapState inertial_state() {
   s.bias.gyro = {0.001, -0.002, 0.003};
   s.bias.accel = {-0.04, 0.05, 0.06};
   return s;
+}
+
+// The offset of the section with `tag` (a u32, little-endian) in a map file's bytes.
+std::size_t section_at(const Bytes& b, std::uint32_t tag) {
+  const auto le = [&b](std::size_t at, int n) {
+    std::uint64_t v = 0;
+    for (int i = 0; i < n; ++i) v |= static_cast<std::uint64_t>(b.at(at + static_cast<std::size_t>(i))) << (8 * i);
+    return v;
+  };
+  for (std::size_t at = 32; at + 12 <= b.size(); at += 12 + le(at + 4, 8))
+    if (le(at, 4) == tag) return at;
+  ADD_FAILURE() << "no section " << tag;
+  return b.size();
+}
+constexpr std::uint32_t kInertialSection = 0x20554d49;  // "IMU "
+constexpr std::uint32_t kChainSection = 0x4e484349;     // "ICHN"
+
+// `bytes` as a version-2 writer wrote them: without the IMU chain, four sections.
+Bytes as_version_two(const Bytes& bytes) {
+  Bytes b(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(section_at(bytes, kChainSection)));
+  b[8] = 2;
+  b[12] = 4;
+  const std::uint64_t payload = b.size() - 32;
+  for (int i = 0; i < 8; ++i) b[16 + static_cast<std::size_t>(i)] = static_cast<unsigned char>(payload >> (8 * i));
+  fix_checksum(b);
+  return b;
+}
+
+void expect_same_preintegration(const ImuPreintegration& a, const ImuPreintegration& b) {
+  const ImuPreintegration::Stored x = a.stored(), y = b.stored();
+  EXPECT_EQ(x.bias.gyro, y.bias.gyro);
+  EXPECT_EQ(x.bias.accel, y.bias.accel);
+  EXPECT_EQ(x.noise.rate_hz, y.noise.rate_hz);
+  EXPECT_EQ(x.noise.accel_random_walk, y.noise.accel_random_walk);
+  EXPECT_EQ(x.scheme, y.scheme);
+  EXPECT_EQ(x.samples_inside, y.samples_inside);
+  EXPECT_EQ(x.largest_gap_s, y.largest_gap_s);
+  EXPECT_EQ(a.report().gap_limit_s, b.report().gap_limit_s);
+  ASSERT_EQ(x.steps.size(), y.steps.size());
+  for (std::size_t i = 0; i < x.steps.size(); ++i) {
+    EXPECT_EQ(x.steps[i].accel, y.steps[i].accel) << i;
+    EXPECT_EQ(x.steps[i].gyro, y.steps[i].gyro) << i;
+    EXPECT_EQ(x.steps[i].dt, y.steps[i].dt) << i;
+  }
+  EXPECT_EQ(x.dt, y.dt);
+  EXPECT_EQ(x.dR, y.dR);
+  EXPECT_EQ(x.dV, y.dV);
+  EXPECT_EQ(x.dP, y.dP);
+  EXPECT_EQ(x.JRg, y.JRg);
+  EXPECT_EQ(x.JVg, y.JVg);
+  EXPECT_EQ(x.JVa, y.JVa);
+  EXPECT_EQ(x.JPg, y.JPg);
+  EXPECT_EQ(x.JPa, y.JPa);
+  EXPECT_EQ(x.C, y.C);
 }
 
 void expect_same_state(const InertialMapState& a, const InertialMapState& b) {
@@ -219,6 +315,75 @@ TEST_F(MapFile, RoundTripIsByteIdenticalAndKeepsTheMap) {
   }
 }
 
+// The inertial chain comes back as saved: each keyframe's previous and next one, and the IMU
+// preintegrated between them bit for bit (steps, deltas, Jacobians, covariance, report).
+TEST_F(MapFile, TheImuChainRoundTrips) {
+  Map loaded;
+  load_map(file_, scene_.ctx, loaded);
+  ASSERT_EQ(loaded.keyframe_count(), 4u);
+  auto a = scene_.map.keyframes().begin();
+  int measured = 0;
+  for (const KeyFrame* b : loaded.keyframes()) {
+    const KeyFrame* orig = *a++;
+    EXPECT_EQ(b->previous ? b->previous->id : 99, orig->previous ? orig->previous->id : 99) << b->id;
+    EXPECT_EQ(b->next ? b->next->id : 99, orig->next ? orig->next->id : 99) << b->id;
+    ASSERT_EQ(b->imu_from_previous == nullptr, orig->imu_from_previous == nullptr) << b->id;
+    EXPECT_EQ(b->nav.R_wb, orig->nav.R_wb);
+    EXPECT_EQ(b->nav.bias.gyro, orig->nav.bias.gyro);
+    if (!b->imu_from_previous) continue;
+    ++measured;
+    expect_same_preintegration(*b->imu_from_previous, *orig->imu_from_previous);
+    // Re-integration (which needs the steps) gives what the original gives.
+    ImuBias moved = b->imu_from_previous->linearization_bias();
+    moved.gyro.x() += 0.02;
+    ImuPreintegration x = *b->imu_from_previous, y = *orig->imu_from_previous;
+    x.reintegrate(moved);
+    y.reintegrate(moved);
+    expect_same_preintegration(x, y);
+  }
+  EXPECT_EQ(measured, 2);
+  EXPECT_EQ(loaded.keyframes().rbegin().operator*()->imu_from_previous->scheme(), ImuIntegration::MidRotation);
+}
+
+// Inertial local BA over a loaded map: a keyframe made after the load, following the newest
+// loaded one, gets the same inertial edges over the loaded keyframes as the saved map had, and
+// its own across the load boundary.
+TEST_F(MapFile, InertialLocalBaUsesTheLoadedChain) {
+  const auto inertial_links = [](KeyFrame* kf) {
+    LocalBundleAdjustment ba(kf, 10);
+    const detail::InertialBaTerms terms(ba.keyframes(), ba.optimized_keyframes(), kf->ctx->imu.T_bc);
+    return terms.links();
+  };
+  KeyFrame* saved_newest = *scene_.map.keyframes().rbegin();
+  const int saved_links = inertial_links(saved_newest);
+  EXPECT_EQ(saved_links, 2);  // 1 -> 2 and 2 -> 3; the root has no navigation state
+
+  Map loaded;
+  load_map(file_, scene_.ctx, loaded);
+  KeyFrame* newest = *loaded.keyframes().rbegin();
+  EXPECT_EQ(inertial_links(newest), saved_links);
+  Map v2;
+  write_bytes(dir_ / "v2.map", as_version_two(bytes_));
+  load_map(dir_ / "v2.map", scene_.ctx, v2);
+  EXPECT_EQ(inertial_links(*v2.keyframes().rbegin()), 0) << "a version-2 file has no chain";
+
+  Frame f(1000, newest->timestamp_ns + 100, scene_.ctx, newest->features);
+  f.T_cw = newest->T_cw;
+  KeyFrame* after = loaded.create_keyframe(f);
+  after->points = newest->points;  // the same view: covisible with the loaded keyframes
+  for (std::size_t i = 0; i < after->points.size(); ++i)
+    if (after->points[i]) after->points[i]->add_observation(after, static_cast<int>(i));
+  after->has_nav = true;
+  after->nav = newest->nav;
+  after->previous = newest;
+  newest->next = after;
+  std::mt19937 rng(3);
+  after->imu_from_previous = std::make_shared<ImuPreintegration>(preintegrated(rng, 0.2, ImuIntegration::OrbSlam3));
+  loaded.add(after);
+  after->update_connections();
+  EXPECT_EQ(inertial_links(after), saved_links + 1);
+}
+
 TEST_F(MapFile, BadKeyframesAndPointsAreLeftOutAndIdsRenumbered) {
   KeyFrame* culled = *std::next(scene_.map.keyframes().begin());
   culled->set_bad();
@@ -249,7 +414,9 @@ TEST_F(MapFile, MissingAndEmptyFiles) {
 TEST_F(MapFile, TruncatedAtAnyOffsetIsAnError) {
   std::vector<std::size_t> cuts;
   for (std::size_t n = 1; n < 64; ++n) cuts.push_back(n);
-  for (std::size_t n = bytes_.size() - 80; n < bytes_.size(); ++n) cuts.push_back(n);  // the inertial section
+  const std::size_t inertial = section_at(bytes_, kInertialSection), chain = section_at(bytes_, kChainSection);
+  for (std::size_t n = inertial; n < chain + 100; ++n) cuts.push_back(n);  // the inertial state, the chain's start
+  for (std::size_t n = chain; n < bytes_.size(); n += 233) cuts.push_back(n);
   for (std::size_t n = 64; n < bytes_.size(); n += bytes_.size() / 97) cuts.push_back(n);
   cuts.push_back(bytes_.size() - 1);
   for (const std::size_t n : cuts) {
@@ -262,7 +429,9 @@ TEST_F(MapFile, TruncatedAtAnyOffsetIsAnError) {
 TEST_F(MapFile, AFlippedByteAnywhereIsAnError) {
   std::vector<std::size_t> at;
   for (std::size_t i = 0; i < bytes_.size(); i += (i < 64 ? 1 : bytes_.size() / 211)) at.push_back(i);
-  for (std::size_t i = bytes_.size() - 80; i < bytes_.size(); ++i) at.push_back(i);  // the inertial section
+  const std::size_t inertial = section_at(bytes_, kInertialSection), chain = section_at(bytes_, kChainSection);
+  for (std::size_t i = inertial; i < chain + 60; ++i) at.push_back(i);  // the inertial state, the chain's start
+  for (std::size_t i = chain; i < bytes_.size(); i += 233) at.push_back(i);
   for (const std::size_t i : at) {
     Bytes b = bytes_;
     b[i] ^= 0x10;
@@ -291,10 +460,11 @@ TEST_F(MapFile, GarbageWithAValidChecksumIsRefusedOrLoadsBounded) {
   EXPECT_GT(tried, 500);
 }
 
-// The inertial section (the last 73 bytes: tag, length, flag, refinements, time, two biases) with
-// a valid checksum: what cannot be a run's state is refused by name.
+// The inertial section (73 bytes: tag, length, flag, refinements, time, two biases) with a valid
+// checksum: what cannot be a run's state is refused by name.
 TEST_F(MapFile, ABadInertialStateIsRefused) {
-  const std::size_t state = bytes_.size() - (1 + 4 + 8 + 6 * 8);
+  const std::size_t state = section_at(bytes_, kInertialSection) + 12;
+  ASSERT_EQ(state + 1 + 4 + 8 + 6 * 8, section_at(bytes_, kChainSection));
   Bytes b = bytes_;
   b[state] = 2;  // the flag
   fix_checksum(b);
@@ -321,17 +491,119 @@ TEST_F(MapFile, ABadInertialStateIsRefused) {
   EXPECT_FALSE(fs::exists(dir_ / "bad-state.map"));
 }
 
+// Every field of the IMU chain, corrupted with a valid checksum (a writer's bug, not a disk's),
+// or cut short, is refused with a message that names the keyframe and what is wrong.
+TEST_F(MapFile, ABadImuChainIsRefusedByName) {
+  const std::size_t chain = section_at(bytes_, kChainSection);
+  const std::size_t entries = chain + 12 + 4;            // after the tag, the length and the count
+  const std::size_t second = entries + 9 + 9;            // keyframe 2: previous, flag, preintegration
+  const std::size_t pre = second + 9;
+  const std::size_t steps = pre + 48 + 40 + 1 + 4 + 8 + 8 + 72 + 48 + 5 * 72 + 225 * 8;
+  const std::size_t third = steps + 4 + 56 * (bytes_[steps] + 256u * bytes_[steps + 1]);  // keyframe 3's entry
+  const auto le = [](Bytes& b, std::size_t at, std::uint64_t v, int n) {
+    for (int i = 0; i < n; ++i) b[at + static_cast<std::size_t>(i)] = static_cast<unsigned char>(v >> (8 * i));
+  };
+  const auto f64_at = [&](Bytes& b, std::size_t at) {
+    double v = 0;
+    std::uint64_t bits = 0;
+    for (int i = 0; i < 8; ++i) bits |= static_cast<std::uint64_t>(b[at + static_cast<std::size_t>(i)]) << (8 * i);
+    std::memcpy(&v, &bits, sizeof v);
+    return v;
+  };
+  const auto set_f64 = [&](Bytes& b, std::size_t at, double v) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof v);
+    le(b, at, bits, 8);
+  };
+  {
+    Bytes b = bytes_;
+    ASSERT_EQ(b[entries + 8 + 9], 0u) << "keyframe 1 has no measurement";
+    ASSERT_EQ(b[second + 8], 1u) << "keyframe 2 has one";
+    ASSERT_EQ(b[third], 2u) << "keyframe 3 follows keyframe 2";
+    ASSERT_EQ(b[third + 8], 1u) << "with a measurement";
+    ASSERT_NEAR(f64_at(b, steps + 4 + 48), 0.003, 1e-12) << "the first step: 2 ms to 5 ms";
+  }
+  struct Case {
+    const char* what;
+    std::function<void(Bytes&)> corrupt;
+    std::string expected;
+  };
+  const double nan = std::nan("");
+  const std::vector<Case> cases = {
+      {"count", [&](Bytes& b) { le(b, chain + 12, 5, 4); }, "the IMU chain has 5 keyframes, the map 4"},
+      {"previous not earlier", [&](Bytes& b) { le(b, second, 2, 8); }, "keyframe 2 of the IMU chain follows keyframe 2, which is not an earlier one"},
+      {"previous taken", [&](Bytes& b) { le(b, second, 0, 8); }, "keyframe 2 of the IMU chain follows keyframe 0, which another keyframe follows"},
+      {"flag", [&](Bytes& b) { b[entries + 8 + 9] = 2; }, "keyframe 1 of the IMU chain: a flag is 2"},
+      {"measured root", [&](Bytes& b) { b[entries + 8] = 1; }, "keyframe 0 of the IMU chain has an IMU preintegration but no previous keyframe"},
+      {"bias", [&](Bytes& b) { set_f64(b, pre, nan); }, "the IMU preintegration of keyframe 2 (from keyframe 1) is invalid (IMU preintegration: the bias is not finite)"},
+      {"noise", [&](Bytes& b) { set_f64(b, pre + 48, 0); }, "keyframe 2 (from keyframe 1) is invalid (IMU noise: rate_hz must be positive and finite)"},
+      {"noise walk", [&](Bytes& b) { set_f64(b, pre + 48 + 32, -1); }, "accelerometer_random_walk must be positive"},
+      {"scheme", [&](Bytes& b) { b[pre + 88] = 7; }, "keyframe 2 (from keyframe 1) has integration scheme 7 (0 or 1)"},
+      {"samples", [&](Bytes& b) { le(b, pre + 89, 0xFFFFFFFFu, 4); }, "a negative sample count"},
+      {"gap", [&](Bytes& b) { set_f64(b, pre + 93, nan); }, "the largest gap is not a finite duration"},
+      {"dt", [&](Bytes& b) { set_f64(b, pre + 101, 2 * f64_at(b, pre + 101)); }, "the stored interval length is not what its steps integrate to"},
+      {"dR", [&](Bytes& b) { set_f64(b, pre + 109, f64_at(b, pre + 109) - 0.01); }, "the stored rotation delta is not"},
+      {"dV", [&](Bytes& b) { set_f64(b, pre + 181, f64_at(b, pre + 181) + 0.01); }, "the stored velocity delta is not"},
+      {"dP", [&](Bytes& b) { set_f64(b, pre + 205 + 16, f64_at(b, pre + 205 + 16) * 1.001); }, "the stored position delta is not"},
+      {"JRg", [&](Bytes& b) { set_f64(b, pre + 229, f64_at(b, pre + 229) + 0.01); }, "the stored bias Jacobian is not"},
+      {"JPa", [&](Bytes& b) { set_f64(b, pre + 229 + 4 * 72 + 64, f64_at(b, pre + 229 + 4 * 72 + 64) + 0.01); }, "the stored bias Jacobian is not"},
+      {"covariance", [&](Bytes& b) { set_f64(b, pre + 589, 2 * f64_at(b, pre + 589)); }, "the stored covariance is not"},
+      {"covariance NaN", [&](Bytes& b) { set_f64(b, pre + 589 + 8 * 100, nan); }, "the stored covariance is not"},
+      {"step count", [&](Bytes& b) { le(b, steps, 0x7FFFFFFFu, 4); }, "its steps: IMU step count 2147483647 does not fit"},
+      {"step dt", [&](Bytes& b) { set_f64(b, steps + 4 + 48, -0.003); }, "the step dt must be positive and finite"},
+      {"step accel", [&](Bytes& b) { set_f64(b, steps + 4, nan); }, "a measurement is not finite"},
+      {"one step less", [&](Bytes& b) { le(b, steps, b[steps] - 1u, 1); }, "is not what its steps integrate to"},
+      {"tag", [&](Bytes& b) { b[chain] ^= 0x01; }, "expected the IMU chain section"},
+  };
+  for (const Case& c : cases) {
+    Bytes b = bytes_;
+    c.corrupt(b);
+    fix_checksum(b);
+    const std::string e = load_error(b);
+    EXPECT_NE(e.find(c.expected), std::string::npos) << c.what << ": " << e;
+  }
+  // Cut short inside the chain (the section's length and the payload's agree): the message names
+  // the keyframe, and inside a preintegration the field.
+  std::vector<std::pair<std::size_t, std::string>> cuts = {
+      {entries - 2, "ends inside"},
+      {entries + 3, "IMU chain link count 4 does not fit the 3 bytes left"},
+      {third + 3, "keyframe 3 of the IMU chain: ends inside a 64-bit value"},
+      {third + 8, "keyframe 3 of the IMU chain: ends inside a byte"},
+      {third + 9 + 70, "the IMU preintegration of keyframe 3 (from keyframe 2), its noise model: ends inside"},
+      {pre + 10, "the IMU preintegration of keyframe 2 (from keyframe 1), its linearization bias: ends inside"},
+      {pre + 60, "its noise model: ends inside"},
+      {pre + 150, "its deltas: ends inside"},
+      {pre + 300, "its bias Jacobians: ends inside"},
+      {pre + 1000, "its covariance: ends inside"},
+      {steps + 2, "its steps: ends inside"},
+      {steps + 4 + 30, "its steps: IMU step count"},
+  };
+  for (const auto& [at, expected] : cuts) {
+    Bytes b(bytes_.begin(), bytes_.begin() + static_cast<std::ptrdiff_t>(at));
+    le(b, chain + 4, b.size() - chain - 12, 8);
+    le(b, 16, b.size() - 32, 8);
+    fix_checksum(b);
+    const std::string e = load_error(b);
+    EXPECT_NE(e.find(expected), std::string::npos) << at - chain << ": " << e;
+  }
+}
+
 // A stereo run's map has no inertial section; version-1 files (which never had one) still load.
 TEST_F(MapFile, StereoMapsAndVersionOneFilesLoadWithoutAnInertialState) {
   const fs::path stereo = dir_ / "stereo.map";
   save_map(scene_.map, *scene_.ctx, stereo);
   Bytes b = read_bytes(stereo);
-  ASSERT_EQ(b[8], 2);
+  ASSERT_EQ(b[8], kMapFormatVersion);
   EXPECT_EQ(b[12], 3) << "three sections";
-  EXPECT_EQ(b.size() + 12 + 1 + 4 + 8 + 6 * 8, bytes_.size());
+  EXPECT_EQ(bytes_[12], 5) << "five sections";
+  EXPECT_EQ(b.size(), section_at(bytes_, kInertialSection)) << "the stereo-inertial file without its last two sections";
   Map loaded;
   EXPECT_FALSE(load_map(stereo, scene_.ctx, loaded).inertial.has_value());
   EXPECT_EQ(loaded.keyframe_count(), scene_.map.keyframe_count());
+  for (const KeyFrame* kf : loaded.keyframes()) {
+    EXPECT_EQ(kf->previous, nullptr);
+    EXPECT_EQ(kf->imu_from_previous, nullptr);
+  }
 
   b[8] = 1;  // the same payload is version 1's layout
   const fs::path v1 = dir_ / "v1.map";
@@ -341,9 +613,36 @@ TEST_F(MapFile, StereoMapsAndVersionOneFilesLoadWithoutAnInertialState) {
   EXPECT_FALSE(s.inertial.has_value());
   EXPECT_EQ(s.keyframes, scene_.map.keyframe_count());
   EXPECT_EQ(s.points, scene_.map.point_count());
-  Bytes four = bytes_;
-  four[8] = 1;  // version 1 with the inertial section: a version 1 has three sections only
-  EXPECT_NE(load_error(four).find("announces 4 sections, version 1 has 3"), std::string::npos) << load_error(four);
+  Bytes five = bytes_;
+  five[8] = 1;  // version 1 with the inertial sections: a version 1 has three sections only
+  EXPECT_NE(load_error(five).find("announces 5 sections, version 1 has 3"), std::string::npos) << load_error(five);
+  five[8] = 2;  // version 2 never had the chain
+  EXPECT_NE(load_error(five).find("announces 5 sections, version 2 has 3 or 4"), std::string::npos) << load_error(five);
+  Bytes four = as_version_two(bytes_);
+  four[8] = 3;  // version 3 writes the inertial state with its chain
+  fix_checksum(four);
+  EXPECT_NE(load_error(four).find("announces 4 sections, version 3 has 3 or 5"), std::string::npos) << load_error(four);
+}
+
+// A version-2 file (the inertial state, no chain) loads as before: the state, no chain.
+TEST_F(MapFile, VersionTwoFilesLoadTheInertialStateWithoutTheChain) {
+  const fs::path v2 = dir_ / "v2.map";
+  write_bytes(v2, as_version_two(bytes_));
+  Map loaded;
+  const MapFileSummary s = load_map(v2, scene_.ctx, loaded);
+  ASSERT_TRUE(s.inertial.has_value());
+  expect_same_state(*s.inertial, inertial_state());
+  EXPECT_EQ(s.keyframes, scene_.map.keyframe_count());
+  for (const KeyFrame* kf : loaded.keyframes()) {
+    EXPECT_EQ(kf->previous, nullptr);
+    EXPECT_EQ(kf->next, nullptr);
+    EXPECT_EQ(kf->imu_from_previous, nullptr);
+  }
+  // Saved again, it is a version-3 file with the chain that the keyframes have (none).
+  save_map(loaded, *scene_.ctx, dir_ / "v3.map", s.inertial);
+  const Bytes v3 = read_bytes(dir_ / "v3.map");
+  EXPECT_EQ(v3[8], kMapFormatVersion);
+  EXPECT_EQ(v3[12], 5);
 }
 
 TEST_F(MapFile, ForeignFileIsNotAMap) {

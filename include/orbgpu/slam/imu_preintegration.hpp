@@ -37,6 +37,25 @@ struct ImuIntervalReport {
 
 class ImuPreintegration {
  public:
+  // One integration step: the measurements averaged over it (body frame) and its length.
+  struct Step {
+    Eigen::Vector3d accel, gyro;
+    double dt;
+  };
+  // Everything a preintegration holds, as plain data (map files store it): the steps, which a
+  // re-integration replays, and the deltas, Jacobians and covariance at the linearization bias.
+  struct Stored {
+    ImuBias bias;
+    ImuNoise noise;
+    ImuIntegration scheme = ImuIntegration::OrbSlam3;
+    int samples_inside = 0;
+    double largest_gap_s = 0;
+    std::vector<Step> steps;
+    double dt = 0;
+    Eigen::Matrix3d dR, JRg, JVg, JVa, JPg, JPa;
+    Eigen::Vector3d dV, dP;
+    Matrix15d C;
+  };
   // A step longer than this many nominal sample periods (1 / ImuNoise::rate_hz) is reported.
   static constexpr double kGapLimitPeriods = 2.5;
   // needs_reintegration: the bias moved from the linearization bias by more than this. The
@@ -106,11 +125,15 @@ class ImuPreintegration {
   // deltas first-order updated to start's bias; the bias is carried over.
   NavState predict(const NavState& start) const;
 
+  const std::vector<Step>& steps() const { return steps_; }
+  Stored stored() const;
+  // The preintegration `s` describes, with its stored values kept bit for bit. Throws
+  // std::invalid_argument naming what is wrong when the noise, the bias or a step is invalid, a
+  // count is negative, or the stored deltas, Jacobians or covariance are not those its steps
+  // integrate to (beyond rounding: 1e-6 relative).
+  static ImuPreintegration restore(const Stored& s);
+
  private:
-  struct Step {
-    Eigen::Vector3d accel, gyro;
-    double dt;
-  };
   void reset(const ImuBias& bias);
   void propagate(const Step& s);
 

@@ -6,8 +6,11 @@
 // payload length, u64 FNV-1a 64 of the payload; the payload is a sequence of sections
 // (u32 tag, u64 length, contents). Keyframe and point ids are renumbered 0..n-1 in id order on
 // save, so a loaded map's ids are those of a fresh map (and a loaded map saves byte-identically).
-// Version 2 adds an optional fourth section, the stereo-inertial state (InertialMapState); a
-// version-1 file (three sections) still loads, without it.
+// Version 2 adds an optional fourth section, the stereo-inertial state (InertialMapState);
+// version 3 writes it with a fifth, the IMU chain: each keyframe's previous keyframe in time and
+// the IMU preintegrated from it (steps, deltas, Jacobians, covariance), so that inertial local BA
+// and the refinements use loaded keyframes as live ones. Version-1 files (three sections) and
+// version-2 files (the fourth without the chain) still load.
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -20,7 +23,7 @@
 
 namespace orbgpu::slam {
 
-inline constexpr std::uint32_t kMapFormatVersion = 2;
+inline constexpr std::uint32_t kMapFormatVersion = 3;
 
 // A map file that cannot be read or written; the message names the file and what is wrong.
 class MapFileError : public std::runtime_error {
@@ -53,8 +56,8 @@ struct MapFileSummary {
 // Writes the map's active keyframes and points (bad ones are left out) to a temporary file
 // beside `file` (`file` + ".partial") and renames it over `file`, so a failed save leaves an
 // existing file as it was. The caller holds the map's mutex (or owns the map alone). `inertial`:
-// a stereo-inertial run's state, written as the fourth section (std::invalid_argument for a
-// bias that is not finite or refinements outside 0-2).
+// a stereo-inertial run's state, written as the fourth section with the keyframes' IMU chain as
+// the fifth (std::invalid_argument for a bias that is not finite or refinements outside 0-2).
 MapFileSummary save_map(const Map& map, const FrameContext& context, const std::filesystem::path& file,
                         const std::optional<InertialMapState>& inertial = std::nullopt);
 

@@ -51,7 +51,9 @@ class Tracker {
   TrackResult track(Frame frame, bool local_mapping_idle, int queued_keyframes);
   // Map reuse (the map was loaded before the first frame, with a relocalizer): the first frames
   // relocalize in it instead of starting a map. `localization_only`: no keyframe is created, and
-  // relocalization never gives up for a new map.
+  // relocalization never gives up for a new map. Stereo-inertial: the first new keyframe follows
+  // the newest loaded one in the inertial chain (with no IMU between them: the relocalization
+  // breaks it), so inertial local BA reaches into the loaded keyframes. Under the map lock.
   void start_in_loaded_map(bool localization_only);
   // Forgets the map after a loss; the next frame starts a new map at the last tracked pose.
   void reset();
@@ -118,6 +120,7 @@ class Tracker {
   std::int64_t last_visual_ok_ns_ = 0;
   KeyFrame* reference_ = nullptr;
   KeyFrame* last_keyframe_ = nullptr;
+  KeyFrame* loaded_chain_end_ = nullptr;  // the newest loaded keyframe until a keyframe follows it
   std::uint64_t last_keyframe_frame_id_ = 0;
   int inliers_ = 0;
   std::vector<KeyFrame*> local_keyframes_;
