@@ -17,6 +17,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "orbgpu/io/stereo_sequence.hpp"
+#include "orbgpu/slam/keyframe.hpp"
 #include "orbgpu/slam/frame_context.hpp"
 #include "orbgpu/slam/map.hpp"
 #include "orbgpu/slam/map_file.hpp"
@@ -68,6 +69,20 @@ class SlamMapCli : public ::testing::Test {
   static CommandResult reuse(const std::string& name, const fs::path& map, const std::string& flags) {
     return slam(seq_b_, name, "--load-map '" + map.string() + "' " + flags);
   }
+  static CommandResult inertial(const fs::path& sequence, const std::string& name, const std::string& flags) {
+    return run_command(std::string(ORBGPU_SLAM_EXE) + " '" + sequence.string() + "' --out '" + (root_ / name).string() +
+                           "' --quiet --sequential --mode stereo-inertial " + flags,
+                       root_ / (name + ".log"));
+  }
+  // Sequence A mapped stereo-inertially and saved (made by the first test that needs it).
+  static fs::path si_map() {
+    const fs::path file = root_ / "si.map";
+    if (!fs::exists(file)) {
+      const CommandResult r = inertial(seq_a_, "si_map", "--save-map '" + file.string() + "'");
+      EXPECT_EQ(r.status, 0) << r.output;
+    }
+    return file;
+  }
   static nlohmann::json stats(const std::string& name) { return nlohmann::json::parse(file_text(root_ / name / "stats.json")); }
   static std::size_t saved_keyframes() { return mapping_["map"]["saved_to"]["keyframes"].get<std::size_t>(); }
   static std::string bytes(const fs::path& p) { return file_text(p); }
@@ -92,6 +107,11 @@ TEST_F(SlamMapCli, MappingRunReportsTheSavedMap) {
   EXPECT_EQ(m["saved_to"]["points"], m["points"]);
   EXPECT_GT(saved_keyframes(), 3u);
   EXPECT_EQ(mapping_["summary"]["tracked"], kMapFrames);
+  // A stereo run writes this build's version with the three stereo sections (no IMU).
+  const std::string file = bytes(map_);
+  ASSERT_GT(file.size(), 32u);
+  EXPECT_EQ(static_cast<unsigned char>(file[8]), orbgpu::slam::kMapFormatVersion);
+  EXPECT_EQ(file[12], 3);
 }
 
 TEST_F(SlamMapCli, LocalizeRelocalizesThenTracksWithoutAddingKeyframes) {
@@ -128,11 +148,6 @@ TEST_F(SlamMapCli, LocalizeRelocalizesThenTracksWithoutAddingKeyframes) {
 // not repeated); the stereo map (no inertial state) loads too and leaves the initialization to
 // be done anew, which localization alone (no keyframes) never does.
 TEST_F(SlamMapCli, StereoInertialMapReuseGoesOnInertially) {
-  const auto inertial = [](const fs::path& sequence, const std::string& name, const std::string& flags) {
-    return run_command(std::string(ORBGPU_SLAM_EXE) + " '" + sequence.string() + "' --out '" + (root_ / name).string() +
-                           "' --quiet --sequential --mode stereo-inertial " + flags,
-                       root_ / (name + ".log"));
-  };
   const auto kinds = [](const nlohmann::json& stats) {
     std::vector<std::string> out;
     for (const auto& e : stats["inertial_events"]) out.push_back(e["kind"].get<std::string>());
@@ -141,12 +156,10 @@ TEST_F(SlamMapCli, StereoInertialMapReuseGoesOnInertially) {
   const auto has = [](const std::vector<std::string>& v, const std::string& kind) {
     return std::find(v.begin(), v.end(), kind) != v.end();
   };
-  const fs::path si_map = root_ / "si.map";
-  CommandResult r = inertial(seq_a_, "si_map", "--save-map '" + si_map.string() + "'");
-  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_FALSE(si_map().empty());
   ASSERT_TRUE(has(kinds(stats("si_map")), "initialized")) << "the mapping run must initialize the IMU to test its reuse";
 
-  r = inertial(seq_b_, "si_localize", "--load-map '" + si_map.string() + "' --localize");
+  CommandResult r = inertial(seq_b_, "si_localize", "--load-map '" + si_map().string() + "' --localize");
   ASSERT_EQ(r.status, 0) << r.output;
   const nlohmann::json s = stats("si_localize");
   EXPECT_EQ(s["summary"]["mode"], "stereo-inertial");
@@ -177,6 +190,59 @@ TEST_F(SlamMapCli, StereoInertialMapReuseGoesOnInertially) {
     EXPECT_FALSE(f["imu_initialized"].get<bool>());
   }
   EXPECT_GT(tracked, kReuseFrames - 5);
+}
+
+// Extending a stereo-inertial map (version 3, with the IMU chain): the run goes on inertially
+// from the restored initialization, its first keyframe follows the newest loaded one in the
+// inertial chain (without IMU between them: another sequence), so the saved map is one chain;
+// --sequential runs are byte-identical.
+TEST_F(SlamMapCli, StereoInertialExtendContinuesTheChainAndIsByteIdentical) {
+  const fs::path source = si_map();
+  for (const char* name : {"si_extend_a", "si_extend_b"}) {
+    const CommandResult r =
+        inertial(seq_b_, name, "--load-map '" + source.string() + "' --save-map '" + (root_ / name).string() + ".map'");
+    ASSERT_EQ(r.status, 0) << r.output;
+  }
+  const nlohmann::json s = stats("si_extend_a");
+  bool restored = false;
+  for (const auto& e : s["inertial_events"]) {
+    restored = restored || e["kind"] == "restored";
+    EXPECT_NE(e["kind"], "initialized") << "the initialization is restored, not repeated";
+  }
+  EXPECT_TRUE(restored);
+  EXPECT_GT(s["summary"]["keyframes"].get<std::size_t>(), 0u);
+  EXPECT_EQ(s["summary"]["maps"], 1);
+  int inertial_frames = 0;
+  for (const auto& f : s["frames"]) inertial_frames += f["state"] == "ok" && f["imu_initialized"].get<bool>() ? 1 : 0;
+  EXPECT_GT(inertial_frames, kReuseFrames - 5);
+  for (const char* file : {"CameraTrajectory.txt", "KeyFrameTrajectory.txt", "stats.json"}) {
+    const std::string a = bytes(root_ / "si_extend_a" / file);
+    ASSERT_FALSE(a.empty()) << file;
+    if (std::string(file) != "stats.json") EXPECT_EQ(a, bytes(root_ / "si_extend_b" / file)) << file;
+  }
+  EXPECT_EQ(bytes(root_ / "si_extend_a.map"), bytes(root_ / "si_extend_b.map"));
+
+  using namespace orbgpu;
+  slam::FrameContext ctx;
+  ctx.camera = slam::camera_of(io::StereoSequence::open(seq_a_)->rig());
+  ctx.scales = ScaleTables::compute(ExtractorConfig{});
+  const auto context = std::make_shared<const slam::FrameContext>(ctx);
+  const auto chain_ends = [&context](const fs::path& file, int& unmeasured) {
+    slam::Map map;
+    const slam::MapFileSummary m = slam::load_map(file, context, map);
+    EXPECT_TRUE(m.inertial.has_value() && m.inertial->imu_initialized) << file;
+    int starts = 0;
+    unmeasured = 0;
+    for (const slam::KeyFrame* kf : map.keyframes()) {
+      starts += kf->previous ? 0 : 1;
+      unmeasured += kf->previous && !kf->imu_from_previous ? 1 : 0;
+    }
+    return starts;
+  };
+  int unmeasured_source = 0, unmeasured_extended = 0;
+  EXPECT_EQ(chain_ends(source, unmeasured_source), 1) << "one chain from the root";
+  EXPECT_EQ(chain_ends(root_ / "si_extend_a.map", unmeasured_extended), 1) << "the new keyframes continue the loaded chain";
+  EXPECT_GT(unmeasured_extended, unmeasured_source) << "the link across the load has no IMU";
 }
 
 TEST_F(SlamMapCli, ExtendAddsKeyframesAndSequentialRunsAreByteIdentical) {

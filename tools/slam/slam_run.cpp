@@ -60,7 +60,7 @@ RunSummary run_slam(const SlamOptions& options) {
     usage_error(options.sequence + ": " + e.what());
   }
   const bool has_imu = sequence->imu_calibration().has_value();
-  // A loaded map is tracked in stereo mode (the IMU's state is not part of the map).
+  // A loaded map is tracked in stereo mode unless --mode stereo-inertial asks for its inertial state.
   const bool default_inertial = has_imu && options.load_map.empty();
   const std::string mode = options.mode.empty() ? (default_inertial ? "stereo-inertial" : "stereo") : options.mode;
   if (!options.save_map.empty()) {
