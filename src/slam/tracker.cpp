@@ -537,8 +537,8 @@ KeyFrame* Tracker::create_keyframe() {
   if (config_.inertial) {
     kf->nav = current_.nav;
     kf->has_nav = imu_initialized_ && current_.has_nav;
-    KeyFrame* previous = last_keyframe_ ? last_keyframe_ : loaded_chain_end_;
-    if (previous && previous->bad) previous = nullptr;
+    KeyFrame* const loaded_end = loaded_chain_end_ && !loaded_chain_end_->bad ? loaded_chain_end_ : nullptr;
+    KeyFrame* const previous = last_keyframe_ ? last_keyframe_ : loaded_end;
     kf->previous = previous;
     if (previous) previous->next = kf;
     if (since_keyframe_ && !chain_broken_) kf->imu_from_previous = std::make_shared<ImuPreintegration>(*since_keyframe_);
