@@ -6,15 +6,20 @@
 
 namespace orbgpu::slam::detail {
 
-InertialBaTerms::InertialBaTerms(const std::vector<BaKeyFrame>& keyframes, int optimized, const Rigid3& T_bc)
+InertialBaTerms::InertialBaTerms(const std::vector<BaKeyFrame>& keyframes, int optimized, const Rigid3& T_bc, bool hold_root_gyro_bias)
     : T_bc_(T_bc) {
   std::map<const KeyFrame*, int> state_of;  // lookup only, never iterated
   for (std::size_t k = 0; k < keyframes.size(); ++k) {
     KeyFrame* kf = keyframes[k].kf;
     if (!kf->has_nav || kf->bad) continue;
     state_of[kf] = static_cast<int>(states_.size());
-    // A map's root keeps its pose (the gauge) but not its velocity and biases.
-    states_.push_back({static_cast<int>(k), kf, kf->nav, static_cast<int>(k) >= optimized});
+    // A map's root keeps its pose (the gauge) but not its velocity (and, in local BA, not its
+    // accel bias). Its gyro bias, the initialization's (or its last refinement's) estimate,
+    // starts the bias random walk while the window reaches back to the root: free, it lets a
+    // window turning about one axis trade a horizontal gyro-bias error d for an accel-bias error
+    // g d / yaw rate (the IMU reads alike), and the poses bend to it.
+    const bool fixed = static_cast<int>(k) >= optimized;
+    states_.push_back({static_cast<int>(k), kf, kf->nav, fixed, fixed || (hold_root_gyro_bias && kf->is_root)});
   }
   for (std::size_t j = 0; j < states_.size(); ++j) {
     const KeyFrame* kf = states_[j].kf;
@@ -29,7 +34,7 @@ InertialBaTerms::InertialBaTerms(const std::vector<BaKeyFrame>& keyframes, int o
 void InertialBaTerms::add(BundleProblem& problem, const std::vector<BaKeyFrame>&, const std::vector<int>& pose_of) {
   for (State& s : states_) {
     s.v = problem.add_block(s.nav.v_wb.data(), 3, s.fixed);
-    s.bg = problem.add_block(s.nav.bias.gyro.data(), 3, s.fixed);
+    s.bg = problem.add_block(s.nav.bias.gyro.data(), 3, s.gyro_bias_fixed);
     s.ba = problem.add_block(s.nav.bias.accel.data(), 3, s.fixed);
   }
   for (const Link& l : links_) {
@@ -50,7 +55,7 @@ void InertialBaTerms::read(BundleProblem& problem) {
   for (State& s : states_) {
     if (s.fixed) continue;
     s.nav.v_wb = vec(s.v);
-    s.nav.bias.gyro = vec(s.bg);
+    if (!s.gyro_bias_fixed) s.nav.bias.gyro = vec(s.bg);
     s.nav.bias.accel = vec(s.ba);
   }
 }

@@ -15,8 +15,9 @@ class InertialBaTerms final : public BaTerms {
  public:
   // Under the map lock: copies the states and the preintegrations of `keyframes`, of which the
   // first `optimized` are the adjustment's local keyframes (their velocities and biases are
-  // optimized, even where the pose is fixed).
-  InertialBaTerms(const std::vector<BaKeyFrame>& keyframes, int optimized, const Rigid3& T_bc);
+  // optimized, even where the pose is fixed). With `hold_root_gyro_bias` (local BA), a map's
+  // root keeps its gyro bias, the IMU initialization's estimate, where the window reaches it.
+  InertialBaTerms(const std::vector<BaKeyFrame>& keyframes, int optimized, const Rigid3& T_bc, bool hold_root_gyro_bias = false);
   BundleProblem::Capacity capacity() const override { return {0, 0, 9 * states_.size()}; }
   void add(BundleProblem& problem, const std::vector<BaKeyFrame>& keyframes, const std::vector<int>& pose_of) override;
   void read(BundleProblem& problem) override;
@@ -29,6 +30,7 @@ class InertialBaTerms final : public BaTerms {
     KeyFrame* kf;
     NavState nav;
     bool fixed;
+    bool gyro_bias_fixed;
     int v = -1, bg = -1, ba = -1;  // blocks of the current problem
   };
   struct Link {

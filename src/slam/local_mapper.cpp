@@ -149,7 +149,7 @@ void LocalMapper::process(KeyFrame* kf, bool more_queued) {
     // Skipped when more keyframes wait (as ORB-SLAM) and while the map is too small.
     if (!more_queued && !kf->bad && map_.keyframe_count() > 2) {
       ba = std::make_unique<LocalBundleAdjustment>(kf, inertial_ba_ ? inertial_window_ : 0);
-      if (inertial_ba_) ba->add_terms(std::make_unique<detail::InertialBaTerms>(ba->keyframes(), ba->optimized_keyframes(), kf->ctx->imu.T_bc));
+      if (inertial_ba_) ba->add_terms(std::make_unique<detail::InertialBaTerms>(ba->keyframes(), ba->optimized_keyframes(), kf->ctx->imu.T_bc, true));
     }
     epoch = map_.epoch();
     interrupt_ba_ = false;

@@ -16,6 +16,7 @@ add_executable(orbgpu_slam_tests
   test_imu_preintegration.cpp
   test_inertial_cost.cpp
   test_inertial_initializer.cpp
+  test_inertial_local_ba.cpp
   test_keyframe_decision.cpp
   test_local_bundle_adjustment.cpp
   test_loop_closing.cpp
