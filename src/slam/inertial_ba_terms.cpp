@@ -1,8 +1,13 @@
 #include "inertial_ba_terms.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 
+#include <Eigen/Eigenvalues>
+
 #include "inertial_cost.hpp"
+#include "orbgpu/slam/so3.hpp"
 
 namespace orbgpu::slam::detail {
 
@@ -19,7 +24,7 @@ InertialBaTerms::InertialBaTerms(const std::vector<BaKeyFrame>& keyframes, int o
     // window turning about one axis trade a horizontal gyro-bias error d for an accel-bias error
     // g d / yaw rate (the IMU reads alike), and the poses bend to it.
     const bool fixed = static_cast<int>(k) >= optimized;
-    states_.push_back({static_cast<int>(k), kf, kf->nav, fixed, fixed || (hold_root_gyro_bias && kf->is_root)});
+    states_.push_back({static_cast<int>(k), kf, kf->nav, fixed, fixed});
   }
   for (std::size_t j = 0; j < states_.size(); ++j) {
     const KeyFrame* kf = states_[j].kf;
@@ -29,6 +34,20 @@ InertialBaTerms::InertialBaTerms(const std::vector<BaKeyFrame>& keyframes, int o
     if (states_[static_cast<std::size_t>(it->second)].fixed && states_[j].fixed) continue;
     links_.push_back({it->second, static_cast<int>(j), *kf->imu_from_previous});
   }
+  if (hold_root_gyro_bias && turns_about_one_axis(links_))
+    for (State& s : states_) s.gyro_bias_fixed = s.gyro_bias_fixed || s.kf->is_root;
+}
+
+bool InertialBaTerms::turns_about_one_axis(const std::vector<Link>& links) {
+  // The intervals' rotation vectors: their scatter's second axis against its first.
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const Link& l : links) {
+    const Eigen::Vector3d phi = so3_log(l.preintegration.delta_rotation());
+    scatter += phi * phi.transpose();
+  }
+  const Eigen::Vector3d eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter, Eigen::EigenvaluesOnly).eigenvalues();
+  if (!(eigenvalues(2) > 0)) return false;
+  return std::sqrt(std::max(eigenvalues(1), 0.0) / eigenvalues(2)) < kSingleAxisRatio;
 }
 
 void InertialBaTerms::add(BundleProblem& problem, const std::vector<BaKeyFrame>&, const std::vector<int>& pose_of) {

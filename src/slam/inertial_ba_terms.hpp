@@ -16,13 +16,18 @@ class InertialBaTerms final : public BaTerms {
   // Under the map lock: copies the states and the preintegrations of `keyframes`, of which the
   // first `optimized` are the adjustment's local keyframes (their velocities and biases are
   // optimized, even where the pose is fixed). With `hold_root_gyro_bias` (local BA), a map's
-  // root keeps its gyro bias, the IMU initialization's estimate, where the window reaches it.
+  // root keeps its gyro bias, the IMU initialization's estimate, where the window reaches it
+  // and turns about one axis only (the intervals' rotations: second scatter axis under
+  // kSingleAxisRatio of the first), where a horizontal gyro-bias error and an accel-bias error
+  // explain the IMU alike.
   InertialBaTerms(const std::vector<BaKeyFrame>& keyframes, int optimized, const Rigid3& T_bc, bool hold_root_gyro_bias = false);
   BundleProblem::Capacity capacity() const override { return {0, 0, 9 * states_.size()}; }
   void add(BundleProblem& problem, const std::vector<BaKeyFrame>& keyframes, const std::vector<int>& pose_of) override;
   void read(BundleProblem& problem) override;
   void apply() override;
   int links() const { return static_cast<int>(links_.size()); }
+  // The loop preset's windows measure 0.06-0.2, handheld's 0.1-0.65, drone's 0.29-0.45.
+  static constexpr double kSingleAxisRatio = 0.25;
 
  private:
   struct State {
@@ -37,6 +42,8 @@ class InertialBaTerms final : public BaTerms {
     int i, j;  // into states_
     ImuPreintegration preintegration;
   };
+  static bool turns_about_one_axis(const std::vector<Link>& links);
+
   std::vector<State> states_;
   std::vector<Link> links_;
   Rigid3 T_bc_;

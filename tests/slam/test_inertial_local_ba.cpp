@@ -54,11 +54,10 @@ std::shared_ptr<const FrameContext> inertial_context() {
   return std::make_shared<const FrameContext>(c);
 }
 
-void build_turn_scene(TurnScene& s, int keyframes, unsigned seed, const Eigen::Vector3d& visual_tilt = Eigen::Vector3d::Zero()) {
+void build_scene(TurnScene& s, const testing::AnalyticTrajectory& traj, int keyframes, unsigned seed, const Eigen::Vector3d& visual_tilt) {
   std::mt19937 rng(seed);
   std::mt19937_64 imu_rng(seed);
   const auto ctx = inertial_context();
-  const testing::AnalyticTrajectory traj = constant_turn();
   s.true_bias = {Eigen::Vector3d(0.008, -0.006, 0.004), Eigen::Vector3d(0.04, -0.03, 0.02)};
   std::vector<testing::ObservedPoint> wall;
   std::uniform_real_distribution<double> angle(-M_PI, M_PI), height(0.0, 3.0), radius(5.0, 7.0);
@@ -111,6 +110,10 @@ struct WindowSize {
   int optimized, fixed;
 };
 
+void build_turn_scene(TurnScene& s, int keyframes, unsigned seed, const Eigen::Vector3d& visual_tilt) {
+  build_scene(s, constant_turn(), keyframes, seed, visual_tilt);
+}
+
 // Local inertial BA around the last keyframe, as the local mapper runs it.
 void solve_window(TurnScene& s, int window, bool hold_root_gyro_bias) {
   LocalBundleAdjustment ba(s.kfs.back(), window);
@@ -147,6 +150,16 @@ TEST(InertialLocalBa, TheRootsGyroBiasHoldsTheChainUnderAConstantTurn) {
   EXPECT_NE(held.kfs.front()->nav.bias.accel, root_bias.accel);  // the root's accel bias stays free
   // Within the random walk over the window's 3.5 s (1.9e-5 rad/s/sqrt(s): 4e-5) plus the noise.
   EXPECT_LT(worst_gyro_bias_error(held, root_bias.gyro), 1e-4);
+}
+
+// Turning about several axes (a handheld motion) the IMU tells the two biases apart, and the
+// window's estimate of the root's gyro bias is kept free (holding it cost the drone preset).
+TEST(InertialLocalBa, TheRootsGyroBiasStaysFreeWhereTheWindowTurnsAboutSeveralAxes) {
+  TurnScene s;
+  build_scene(s, testing::wavy_trajectory(), 8, 2, Eigen::Vector3d(0, 1.5e-3 / kYawRate, 0));
+  const ImuBias root_bias = s.kfs.front()->nav.bias;
+  solve_window(s, 10, true);
+  EXPECT_NE(s.kfs.front()->nav.bias.gyro, root_bias.gyro);
 }
 
 }  // namespace
