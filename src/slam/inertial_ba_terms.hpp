@@ -26,7 +26,8 @@ class InertialBaTerms final : public BaTerms {
   void read(BundleProblem& problem) override;
   void apply() override;
   int links() const { return static_cast<int>(links_.size()); }
-  // The loop preset's windows measure 0.06-0.2, handheld's 0.1-0.65, drone's 0.29-0.45.
+  // The raw gyro's 10 half-second intervals, 1-25 s into the accuracy sequences, measure loop
+  // 0.06-0.20, handheld 0.10-0.65 (seed 111: 0.10-0.23), drone 0.29-0.45.
   static constexpr double kSingleAxisRatio = 0.25;
 
  private:
