@@ -1,20 +1,30 @@
 #include "inertial_ba_terms.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 
+#include <Eigen/Eigenvalues>
+
 #include "inertial_cost.hpp"
+#include "orbgpu/slam/so3.hpp"
 
 namespace orbgpu::slam::detail {
 
-InertialBaTerms::InertialBaTerms(const std::vector<BaKeyFrame>& keyframes, int optimized, const Rigid3& T_bc)
+InertialBaTerms::InertialBaTerms(const std::vector<BaKeyFrame>& keyframes, int optimized, const Rigid3& T_bc, bool hold_root_gyro_bias)
     : T_bc_(T_bc) {
   std::map<const KeyFrame*, int> state_of;  // lookup only, never iterated
   for (std::size_t k = 0; k < keyframes.size(); ++k) {
     KeyFrame* kf = keyframes[k].kf;
     if (!kf->has_nav || kf->bad) continue;
     state_of[kf] = static_cast<int>(states_.size());
-    // A map's root keeps its pose (the gauge) but not its velocity and biases.
-    states_.push_back({static_cast<int>(k), kf, kf->nav, static_cast<int>(k) >= optimized});
+    // A map's root keeps its pose (the gauge) but not its velocity (and, in local BA, not its
+    // accel bias). Its gyro bias, the initialization's (or its last refinement's) estimate,
+    // starts the bias random walk while the window reaches back to the root: free, it lets a
+    // window turning about one axis trade a horizontal gyro-bias error d for an accel-bias error
+    // g d / yaw rate (the IMU reads alike), and the poses bend to it.
+    const bool fixed = static_cast<int>(k) >= optimized;
+    states_.push_back({static_cast<int>(k), kf, kf->nav, fixed, fixed});
   }
   for (std::size_t j = 0; j < states_.size(); ++j) {
     const KeyFrame* kf = states_[j].kf;
@@ -24,12 +34,26 @@ InertialBaTerms::InertialBaTerms(const std::vector<BaKeyFrame>& keyframes, int o
     if (states_[static_cast<std::size_t>(it->second)].fixed && states_[j].fixed) continue;
     links_.push_back({it->second, static_cast<int>(j), *kf->imu_from_previous});
   }
+  if (hold_root_gyro_bias && turns_about_one_axis(links_))
+    for (State& s : states_) s.gyro_bias_fixed = s.gyro_bias_fixed || s.kf->is_root;
+}
+
+bool InertialBaTerms::turns_about_one_axis(const std::vector<Link>& links) {
+  // The intervals' rotation vectors: their scatter's second axis against its first.
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const Link& l : links) {
+    const Eigen::Vector3d phi = so3_log(l.preintegration.delta_rotation());
+    scatter += phi * phi.transpose();
+  }
+  const Eigen::Vector3d eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter, Eigen::EigenvaluesOnly).eigenvalues();
+  if (!(eigenvalues(2) > 0)) return false;
+  return std::sqrt(std::max(eigenvalues(1), 0.0) / eigenvalues(2)) < kSingleAxisRatio;
 }
 
 void InertialBaTerms::add(BundleProblem& problem, const std::vector<BaKeyFrame>&, const std::vector<int>& pose_of) {
   for (State& s : states_) {
     s.v = problem.add_block(s.nav.v_wb.data(), 3, s.fixed);
-    s.bg = problem.add_block(s.nav.bias.gyro.data(), 3, s.fixed);
+    s.bg = problem.add_block(s.nav.bias.gyro.data(), 3, s.gyro_bias_fixed);
     s.ba = problem.add_block(s.nav.bias.accel.data(), 3, s.fixed);
   }
   for (const Link& l : links_) {
@@ -50,7 +74,7 @@ void InertialBaTerms::read(BundleProblem& problem) {
   for (State& s : states_) {
     if (s.fixed) continue;
     s.nav.v_wb = vec(s.v);
-    s.nav.bias.gyro = vec(s.bg);
+    if (!s.gyro_bias_fixed) s.nav.bias.gyro = vec(s.bg);
     s.nav.bias.accel = vec(s.ba);
   }
 }
