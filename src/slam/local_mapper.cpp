@@ -87,6 +87,17 @@ void LocalMapper::reset() {
   std::lock_guard<std::mutex> lock(queue_mutex_);
   queue_.clear();
   recent_.clear();
+  connected_early_.clear();
+}
+
+void LocalMapper::connect_queued() {
+  std::vector<KeyFrame*> queued;
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    queued.assign(queue_.begin(), queue_.end());
+  }
+  for (KeyFrame* kf : queued)
+    if (!kf->bad && connected_early_.count(kf) == 0) connected_early_.emplace(kf, connect(kf));
 }
 
 LocalMappingStats LocalMapper::last_stats() const {
@@ -140,8 +151,16 @@ void LocalMapper::process(KeyFrame* kf, bool more_queued) {
     std::lock_guard<std::mutex> lock(map_.mutex());
     current_ = kf;
     work_ = {};
+    const auto early = connected_early_.find(kf);
+    std::vector<MapPoint*> fresh;
+    if (early != connected_early_.end()) {
+      fresh = std::move(early->second);
+      connected_early_.erase(early);
+    } else if (!kf->bad) {
+      fresh = connect(kf);
+    }
     if (!kf->bad) {
-      process_new_keyframe();
+      recent_.insert(recent_.end(), fresh.begin(), fresh.end());
       cull_recent_points();
       create_new_points();
       if (!more_queued) search_in_neighbours();
@@ -175,8 +194,8 @@ void LocalMapper::process(KeyFrame* kf, bool more_queued) {
   times_.max_ms = std::max(times_.max_ms, ms);
 }
 
-void LocalMapper::process_new_keyframe() {
-  KeyFrame* kf = current_;
+std::vector<MapPoint*> LocalMapper::connect(KeyFrame* kf) {
+  std::vector<MapPoint*> fresh;
   const ScaleTables& scales = kf->ctx->scales;
   for (int i = 0; i < kf->size(); ++i) {
     MapPoint* p = kf->points[static_cast<std::size_t>(i)];
@@ -190,11 +209,12 @@ void LocalMapper::process_new_keyframe() {
       p->update_normal_and_depth(scales);
       p->compute_distinctive_descriptor();
     } else {
-      recent_.push_back(p);  // created by tracking with this keyframe
+      fresh.push_back(p);  // created by tracking with this keyframe
     }
   }
   kf->update_connections();
   map_.add(kf);
+  return fresh;
 }
 
 void LocalMapper::cull_recent_points() {

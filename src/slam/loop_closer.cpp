@@ -340,6 +340,7 @@ LoopCloser::Attempt LoopCloser::close(KeyFrame* kf, KeyFrame* loop, std::vector<
       match.T_cw = T_cw;
       match.matches = std::move(matches);
       match.inliers = event.inliers;
+      mapper_.connect_queued();  // the keyframes local mapping has not taken yet move with the map
       told_tracker = kf->T_cw;
       const bool four_dof = inertial_ && tracker_.imu_initialized();
       const auto t0 = std::chrono::steady_clock::now();

@@ -204,6 +204,9 @@ FrameReport SlamSystem::process(std::int64_t timestamp_ns, StereoFeatures featur
     report.nav = tracked.nav;
     if (result.new_keyframe && loop_closer_ && loop_closer_->uses_images())
       result.new_keyframe->place_image = left_image.clone();  // the caller may reuse its buffer
+    // Threaded, queued under the map's lock: a loop correction, which takes it next, finds the
+    // keyframe in the queue (LocalMapper::connect_queued) rather than nowhere.
+    if (result.new_keyframe && !config_.sequential) mapper_.insert(result.new_keyframe);
   }
   report.tracking_ms = ms_since(t0);
   report.tracking_cpu_ms = thread_cpu_ms() - cpu0;
@@ -215,8 +218,10 @@ FrameReport SlamSystem::process(std::int64_t timestamp_ns, StereoFeatures featur
 
   if (result.new_keyframe) {
     const auto t1 = std::chrono::steady_clock::now();
-    mapper_.insert(result.new_keyframe);
-    if (config_.sequential) report.local_mapping_ms = ms_since(t1);
+    if (config_.sequential) {
+      mapper_.insert(result.new_keyframe);
+      report.local_mapping_ms = ms_since(t1);
+    }
     if (loop_closer_) {
       const auto t2 = std::chrono::steady_clock::now();
       loop_closer_->run_queued();

@@ -21,6 +21,7 @@ add_executable(orbgpu_slam_tests
   test_keyframe_decision.cpp
   test_local_bundle_adjustment.cpp
   test_loop_closing.cpp
+  test_loop_queue.cpp
   test_map.cpp
   test_map_file.cpp
   test_pose_optimizer.cpp

@@ -13,9 +13,11 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include "orbgpu/slam/map.hpp"
 
@@ -55,8 +57,9 @@ class LocalMapper {
     inertial_window_ = window;
   }
 
-  // Queues a keyframe (threaded) or processes it now (sequential). The caller must not hold the
-  // map's mutex in threaded mode; in sequential mode it must not either (the mapper locks it).
+  // Queues a keyframe (threaded) or processes it now (sequential). Threaded, the caller may hold
+  // the map's mutex (tracking queues its keyframe under it); sequential, it must not (the mapper
+  // locks it).
   void insert(KeyFrame* kf);
   int queued() const;
   // No keyframe queued or in hand.
@@ -71,6 +74,12 @@ class LocalMapper {
   void release();
   // Ends a running bundle adjustment at its next iteration (its result so far is kept).
   void interrupt_ba() { interrupt_ba_ = true; }
+  // Before a loop correction (ORB-SLAM3's LoopClosing empties local mapping's queue first), with
+  // the mapper stopped and the map's mutex held: the queued keyframes get their first step now
+  // (observations of their points, connections, spanning-tree parent; they join the active map),
+  // so the correction moves them and their new points with the rest of the map. They stay
+  // queued for the rest of their local mapping, which then skips that step.
+  void connect_queued();
 
   // Forgets queued keyframes and recent points (the map was reset). Threaded: call after flush().
   void reset();
@@ -80,7 +89,9 @@ class LocalMapper {
  private:
   void run();
   void process(KeyFrame* kf, bool more_queued);
-  void process_new_keyframe();
+  // The first step of a keyframe: observations, connections, into the active map. Returns the
+  // points tracking created with it (the recent points to check).
+  std::vector<MapPoint*> connect(KeyFrame* kf);
   void cull_recent_points();
   void create_new_points();
   void search_in_neighbours();
@@ -94,6 +105,8 @@ class LocalMapper {
   int inertial_window_ = 10;
   KeyFrame* current_ = nullptr;
   std::deque<MapPoint*> recent_;
+  // Queued keyframes connect_queued() connected, with their recent points (map lock).
+  std::map<KeyFrame*, std::vector<MapPoint*>, ById<KeyFrame>> connected_early_;
   LocalMappingStats work_;   // of the keyframe in hand (map lock)
   LocalMappingStats stats_;  // of the last keyframe done (queue lock)
   LocalMappingTimes times_;
