@@ -6,6 +6,7 @@
 
 #include "essential_graph.hpp"
 #include "global_bundle_adjustment.hpp"
+#include "loop_closer_seams.hpp"
 #include "loop_correction.hpp"
 #include "loop_snapshot.hpp"
 #include "loop_verification.hpp"
@@ -298,6 +299,7 @@ LoopCloser::Attempt LoopCloser::attempt_loop(KeyFrame* kf, KeyFrame* candidate, 
     event.snapshot_ms = ms_since(t0);
   }
   detail::LoopMatch match = snapshot->verify();  // unlocked: tracking and local mapping go on
+  if (detail::seams::after_loop_verification) detail::seams::after_loop_verification(map_);
   event.frame = kf->frame_id;
   event.keyframe = kf->id;
   event.loop_keyframe = candidate->id;
@@ -365,6 +367,7 @@ LoopCloser::Attempt LoopCloser::close(KeyFrame* kf, KeyFrame* loop, std::vector<
   if (graph) {
     const detail::EssentialGraphSolution solution = detail::solve_essential_graph(*graph);  // unlocked
     event.essential_graph_solve_ms = solution.ms;
+    if (detail::seams::after_essential_graph_solve) detail::seams::after_essential_graph_solve(map_);
     std::lock_guard<std::mutex> lock(map_.mutex());
     const auto t2 = std::chrono::steady_clock::now();
     if (!detail::apply_essential_graph(map_, *graph, solution) && map_.keyframes().count(loop) != 0) {

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "loop_closer_seams.hpp"
 #include "orbgpu/place/adaptive_gate.hpp"
 #include "orbgpu/place/vocabulary.hpp"
 #include "orbgpu/slam/local_mapper.hpp"
@@ -324,6 +325,115 @@ TEST(CnnLoopClosing, IsDeterministic) {
     EXPECT_EQ(oa.poses[i].t, ob.poses[i].t) << "keyframe " << i;
     EXPECT_EQ(oa.poses[i].R, ob.poses[i].R) << "keyframe " << i;
   }
+}
+
+// The stale paths of the loop closer, forced through its seams: the map's epoch moves (as another
+// thread's loop correction, global BA or IMU alignment would) between a solve on a copy and the
+// check of its result. Only the epoch moves, so the work redone on the map as it is must end as
+// the run where nothing moved: the same loop, bit for bit the same poses and points.
+int g_hook_calls = 0;
+int g_bump_at_call = 0;  // 0: bump at every call
+void bump_epoch(Map& map) {
+  ++g_hook_calls;
+  if (g_bump_at_call != 0 && g_hook_calls != g_bump_at_call) return;
+  std::lock_guard<std::mutex> lock(map.mutex());
+  map.bump_epoch();
+}
+
+// Sets a seam for the scope of a test.
+struct Seam {
+  Seam(detail::seams::MapHook& hook, int bump_at_call) : hook_(hook) {
+    g_hook_calls = 0;
+    g_bump_at_call = bump_at_call;
+    hook_ = bump_epoch;
+  }
+  ~Seam() { hook_ = nullptr; }
+  Seam(const Seam&) = delete;
+  Seam& operator=(const Seam&) = delete;
+
+ private:
+  detail::seams::MapHook& hook_;
+};
+
+struct ClosedRun {
+  Outcome outcome;
+  std::vector<Eigen::Vector3d> points;  // every active point's position, by id
+};
+
+ClosedRun run_closer(unsigned seed) {
+  CnnLoopScene s;
+  build(s, seed);
+  ClosedRun r;
+  r.outcome = close_loops(s);
+  for (const MapPoint* p : s.map.points()) r.points.push_back(p->position);
+  return r;
+}
+
+void expect_same_map(const ClosedRun& a, const ClosedRun& b) {
+  ASSERT_EQ(a.outcome.poses.size(), b.outcome.poses.size());
+  for (std::size_t i = 0; i < a.outcome.poses.size(); ++i) {
+    EXPECT_EQ(a.outcome.poses[i].t, b.outcome.poses[i].t) << "keyframe " << i;
+    EXPECT_EQ(a.outcome.poses[i].R, b.outcome.poses[i].R) << "keyframe " << i;
+  }
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t i = 0; i < a.points.size(); ++i) EXPECT_EQ(a.points[i], b.points[i]) << "point " << i;
+}
+
+// The index, among the run's verifications, of the accepted one.
+int accepted_verification(const LoopClosingStats& stats) {
+  for (std::size_t i = 0; i < stats.events.size(); ++i)
+    if (stats.events[i].accepted) return static_cast<int>(i);
+  return -1;
+}
+
+TEST(LoopCloserRedo, AStaleVerificationOfTheLoopIsRedoneAndClosesItAsBefore) {
+  const ClosedRun reference = run_closer(11);
+  const int accepted = accepted_verification(reference.outcome.stats);
+  ASSERT_GE(accepted, 0);
+  EXPECT_EQ(reference.outcome.stats.verifications_redone, 0);
+  // The epoch moves while the loop's own verification runs (the hook's call accepted + 1).
+  ClosedRun stale;
+  {
+    Seam seam(detail::seams::after_loop_verification, accepted + 1);
+    stale = run_closer(11);
+    EXPECT_EQ(g_hook_calls, accepted + 2) << "verified once more on a new copy";
+  }
+  const LoopClosingStats& st = stale.outcome.stats;
+  EXPECT_EQ(st.verifications_redone, 1);
+  EXPECT_EQ(st.accepted, 1);
+  ASSERT_EQ(st.events.size(), reference.outcome.stats.events.size());
+  EXPECT_EQ(st.events[static_cast<std::size_t>(accepted)].inliers,
+            reference.outcome.stats.events[static_cast<std::size_t>(accepted)].inliers);
+  expect_same_map(stale, reference);
+}
+
+TEST(LoopCloserRedo, AVerificationStaleEveryTimeIsDroppedAfterThreeTries) {
+  Seam seam(detail::seams::after_loop_verification, 0);
+  const ClosedRun stale = run_closer(11);
+  const LoopClosingStats& st = stale.outcome.stats;
+  ASSERT_FALSE(st.events.empty());
+  EXPECT_EQ(st.accepted, 0);
+  EXPECT_EQ(st.verifications_redone, 2 * static_cast<int>(st.events.size()));
+  EXPECT_EQ(g_hook_calls, 3 * static_cast<int>(st.events.size()));
+  EXPECT_EQ(st.essential_graphs_redone, 0);
+}
+
+TEST(LoopCloserRedo, AStaleEssentialGraphIsSolvedAgainUnderTheLockAsTheLockedSolve) {
+  const ClosedRun reference = run_closer(11);
+  ASSERT_EQ(reference.outcome.stats.accepted, 1);
+  EXPECT_EQ(reference.outcome.stats.essential_graphs_redone, 0);
+  ClosedRun stale;
+  {
+    Seam seam(detail::seams::after_essential_graph_solve, 1);
+    stale = run_closer(11);
+    EXPECT_EQ(g_hook_calls, 1);
+  }
+  EXPECT_EQ(stale.outcome.stats.essential_graphs_redone, 1);
+  EXPECT_EQ(stale.outcome.stats.accepted, 1);
+  EXPECT_EQ(stale.outcome.stats.global_ba_applied, reference.outcome.stats.global_ba_applied);
+  // The off-lock solve equals the locked one bit for bit (EssentialGraph.SolvedOnACopyEquals...),
+  // so the redone solve must leave the map exactly as the reference's applied copy did.
+  expect_same_map(stale, reference);
 }
 
 }  // namespace
