@@ -31,6 +31,7 @@ InertialMapping::InertialMapping(Map& map, Tracker& tracker, LocalMapper& mapper
 void InertialMapping::reset() {
   initialized_ = false;
   refinements_ = 0;
+  rebase_pending_ = false;
   last_wait_reason_.clear();
   mapper_.set_inertial_ba(false, config_.inertial_window);
 }
@@ -39,6 +40,11 @@ void InertialMapping::restore(std::int64_t initialized_at_ns, int refinements) {
   initialized_ = true;
   initialized_at_ns_ = initialized_at_ns;
   refinements_ = refinements;
+  // The last keyframe made (the greatest id) is of the recording whose clock the saved
+  // initialization time is on, also where the map was itself extended from a loaded one.
+  const std::int64_t newest = map_.keyframes().empty() ? initialized_at_ns : (*map_.keyframes().rbegin())->timestamp_ns;
+  elapsed_at_load_ns_ = std::max<std::int64_t>(0, newest - initialized_at_ns);
+  rebase_pending_ = true;
   mapper_.set_inertial_ba(true, config_.inertial_window);
   record(initialized_at_ns, "restored", "the loaded map's IMU initialization (" + std::to_string(refinements) + " refinements)");
 }
@@ -55,6 +61,10 @@ void InertialMapping::record(std::int64_t t, const std::string& kind, const std:
 
 void InertialMapping::on_keyframe(KeyFrame* kf) {
   if (kf->bad) return;
+  if (rebase_pending_) {
+    initialized_at_ns_ = kf->timestamp_ns - elapsed_at_load_ns_;
+    rebase_pending_ = false;
+  }
   if (!initialized_) {
     initialize(kf, false);
     return;

@@ -26,7 +26,10 @@ class InertialMapping {
   // Forgets the initialization (the map was reset).
   void reset();
   // Map reuse: the loaded map's IMU was initialized at `initialized_at_ns` (keyframe time) and
-  // refined `refinements` times; inertial local BA goes on from there.
+  // refined `refinements` times; inertial local BA goes on from there. Call with the loaded
+  // keyframes in the map: their times are the mapping run's clock, so the refinements' timer
+  // goes on from the last of them made at this run's first keyframe (the time between the two
+  // recordings is no inertial data).
   void restore(std::int64_t initialized_at_ns, int refinements);
   int refinements() const { return refinements_; }
   std::int64_t initialized_at_ns() const { return initialized_at_ns_; }
@@ -43,6 +46,10 @@ class InertialMapping {
   bool initialized_ = false;
   int refinements_ = 0;
   std::int64_t initialized_at_ns_ = 0;
+  // After restore(): the time since the initialization at the newest loaded keyframe, until the
+  // first keyframe of this run moves initialized_at_ns_ onto this run's clock.
+  bool rebase_pending_ = false;
+  std::int64_t elapsed_at_load_ns_ = 0;
   std::string last_wait_reason_;
   mutable std::mutex events_mutex_;
   std::vector<InertialEvent> events_;

@@ -362,6 +362,8 @@ void LocalMapper::cull_keyframes() {
     if (kf->is_root || kf->bad) continue;
     if (chain_max_gap_s_ > 0) {
       if (!kf->previous || !kf->next) continue;
+      // Two recordings: their clocks do not compare, and in real time they lie far apart.
+      if ((kf->previous->id < loaded_keyframes_) != (kf->next->id < loaded_keyframes_)) continue;
       if (static_cast<double>(kf->next->timestamp_ns - kf->previous->timestamp_ns) * 1e-9 > chain_max_gap_s_) continue;
     }
     int n_points = 0, n_redundant = 0;

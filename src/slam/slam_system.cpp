@@ -128,6 +128,7 @@ MapFileSummary SlamSystem::load_map(const std::filesystem::path& file, bool loca
     inertial_->restore(loaded.inertial->initialized_at_ns, loaded.inertial->refinements);
   }
   loaded_keyframes_ = map_.all_keyframes().size();
+  mapper_.set_loaded_keyframes(loaded_keyframes_);
   tracker_.start_in_loaded_map(localize);
   return loaded;
 }

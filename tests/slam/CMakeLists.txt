@@ -20,6 +20,7 @@ add_executable(orbgpu_slam_tests
   test_inertial_local_ba.cpp
   test_keyframe_decision.cpp
   test_local_bundle_adjustment.cpp
+  test_loaded_map_clock.cpp
   test_loop_closing.cpp
   test_loop_queue.cpp
   test_map.cpp

@@ -52,6 +52,10 @@ class LocalMapper {
   // neighbours are more than max_gap_s apart stays), and, once the IMU is initialized (set from
   // the hook), local BA adds the inertial terms over the chain's last `window` keyframes.
   void set_inertial_chain(double max_gap_s) { chain_max_gap_s_ = max_gap_s; }
+  // Map reuse: keyframes with ids below `count` came from a loaded map, their timestamps from
+  // another recording. Culling does not compare them with this run's: a keyframe whose chain
+  // neighbours come from different recordings counts as one whose neighbours are too far apart.
+  void set_loaded_keyframes(std::uint64_t count) { loaded_keyframes_ = count; }
   void set_inertial_ba(bool on, int window) {
     inertial_ba_ = on;
     inertial_window_ = window;
@@ -101,6 +105,7 @@ class LocalMapper {
   const bool threaded_;
   KeyFrameHook hook_;
   double chain_max_gap_s_ = 0;  // 0: no inertial chain
+  std::uint64_t loaded_keyframes_ = 0;
   bool inertial_ba_ = false;
   int inertial_window_ = 10;
   KeyFrame* current_ = nullptr;
