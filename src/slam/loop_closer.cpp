@@ -342,10 +342,10 @@ LoopCloser::Attempt LoopCloser::close(KeyFrame* kf, KeyFrame* loop, std::vector<
       match.T_cw = T_cw;
       match.matches = std::move(matches);
       match.inliers = event.inliers;
-      mapper_.connect_queued();  // the keyframes local mapping has not taken yet move with the map
       told_tracker = kf->T_cw;
       const bool four_dof = inertial_ && tracker_.imu_initialized();
       const auto t0 = std::chrono::steady_clock::now();
+      mapper_.connect_queued();  // the keyframes local mapping has not taken yet move with the map
       detail::LoopCorrection correction = detail::correct_loop(map_, *kf, match, four_dof);
       event.correction_ms = ms_since(t0);
       event.move_ms = correction.move_ms;
