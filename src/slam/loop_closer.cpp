@@ -417,6 +417,7 @@ void LoopCloser::global_ba(std::uint64_t loop_kf_id) {
     mapper_.wait_until_stopped();
     {
       std::lock_guard<std::mutex> lock(map_.mutex());
+      mapper_.connect_queued();  // queued keyframes then follow their parent's correction
       applied = detail::apply_global_ba(map_, *snapshot, solution);
     }
     mapper_.release();

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "essential_graph.hpp"
+#include "global_bundle_adjustment.hpp"
 #include "loop_correction.hpp"
 #include "loop_verification.hpp"
 #include "orbgpu/place/vocabulary.hpp"
@@ -157,6 +158,48 @@ TEST(LoopQueue, WithoutConnectingTheQueueTheKeyframeKeepsItsDriftedPose) {
   EXPECT_EQ(s.queued->T_cw.t, before.t);
   EXPECT_GT(centre_error(s.queued->T_cw, s.queued_true), 0.3);
   EXPECT_GT(worst_point_error(s), 0.3);
+}
+
+// A global BA applied while a keyframe waits in local mapping's queue (LoopCloser::global_ba
+// connects the queue first): the keyframe follows its spanning-tree parent's correction, and the
+// points tracking made with it follow it.
+TEST(LoopQueue, AQueuedKeyframeFollowsItsParentThroughAGlobalBa) {
+  QueueScene s;
+  build(s, 23);
+  // A spanning tree as local mapping grows it (each keyframe's parent older than it; the scene's
+  // connections were all made at once), which the global BA's apply walks from the root.
+  const auto& all = s.map.all_keyframes();
+  for (std::size_t k = 1; k + 1 < all.size(); ++k) {
+    KeyFrame* kf = all[k].get();
+    if (kf->parent) kf->parent->children.erase(kf);
+    kf->parent = all[k - 1].get();
+    kf->parent->children.insert(kf);
+  }
+  // The current group off its points by a few centimetres: the global BA moves it back.
+  for (KeyFrame* kf : s.current_kfs) kf->T_cw.t += Eigen::Vector3d(0.04, -0.03, 0.02);
+  LocalMapper mapper(s.map, true);
+  mapper.request_stop();
+  mapper.wait_until_stopped();
+  mapper.insert(s.queued);
+  std::unique_ptr<detail::GlobalBaSnapshot> snapshot;
+  {
+    std::lock_guard<std::mutex> lock(s.map.mutex());
+    snapshot = std::make_unique<detail::GlobalBaSnapshot>(detail::gather_global_ba(s.map, s.old_kfs[0]->id));
+  }
+  const detail::GlobalBaSolution solution = detail::solve_global_ba(*snapshot, 10, nullptr);
+  std::lock_guard<std::mutex> lock(s.map.mutex());
+  mapper.connect_queued();
+  KeyFrame* parent = s.queued->parent;
+  ASSERT_NE(parent, nullptr);
+  const Rigid3 parent_before = parent->T_cw, queued_before = s.queued->T_cw;
+  const Eigen::Vector3d point_before = s.queued_points.front()->position;
+  ASSERT_TRUE(detail::apply_global_ba(s.map, *snapshot, solution));
+  ASSERT_GT(centre_error(parent->T_cw, parent_before), 0.01) << "the global BA must move the parent";
+  const Rigid3 expected = queued_before * parent_before.inverse() * parent->T_cw;
+  EXPECT_LT(centre_error(s.queued->T_cw, expected), 1e-9);
+  EXPECT_LT(testing::rotation_error_deg(s.queued->T_cw, expected), 1e-6);
+  const Eigen::Vector3d expected_point = s.queued->T_cw.inverse() * (queued_before * point_before);
+  EXPECT_LT((s.queued_points.front()->position - expected_point).norm(), 1e-9);
 }
 
 // Sequential: the queue is empty at a loop, and connect_queued changes nothing.
