@@ -21,7 +21,8 @@ nanobind_add_module(_orbgpu NB_STATIC
   src/io_binding.cpp
   src/py_values.cpp
   src/settings_binding.cpp
-  src/stereo_binding.cpp)
+  src/stereo_binding.cpp
+  src/times_binding.cpp)
 target_link_libraries(_orbgpu PRIVATE orbgpu orbgpu_agree orbgpu_io)
 target_compile_options(_orbgpu PRIVATE -Wall -Wextra)
 install(TARGETS _orbgpu LIBRARY DESTINATION orbgpu COMPONENT python)

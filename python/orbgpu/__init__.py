@@ -14,6 +14,7 @@ import numpy as np
 
 from ._orbgpu import (  # noqa: F401  (the public API)
     KEYPOINT_DTYPE,
+    ExtractionTimes,
     Extractor,
     FrameAgreement,
     OctaveAgreement,
@@ -125,7 +126,7 @@ def to_cv_keypoints(keypoints: np.ndarray) -> List[Any]:
 
 
 __all__ = [
-    "KEYPOINT_DTYPE", "Extractor", "FrameAgreement", "OctaveAgreement", "StereoCalibration",
+    "KEYPOINT_DTYPE", "ExtractionTimes", "Extractor", "FrameAgreement", "OctaveAgreement", "StereoCalibration",
     "StereoFeatures", "compare_features", "cuda_available", "format_dump", "format_stereo_dump",
     "load_gray_image", "match_stereo", "parse_settings", "parse_stereo_settings", "read_dump",
     "read_stereo_dump", "scale_tables", "to_cv_keypoints", "write_dump", "write_stereo_dump",

@@ -30,6 +30,41 @@ def scale_tables(nfeatures: int = 1200, scale_factor: float = 1.2, nlevels: int 
         A setting out of range.
     """
 
+class ExtractionTimes:
+    """
+    Where the time of one Extractor.extract_stereo_timed call went, in
+    milliseconds of the host's steady clock.
+
+    The reference and portable backends run the stages one after another on the host and time each
+    (stereo_matching_ms only for a call with a StereoCalibration); the cuda backend extracts both
+    images and matches them in one device submission, so it sets total_ms only and the parts are
+    None. Where the parts are set, left_ms + right_ms (+ stereo_matching_ms) <= total_ms.
+    """
+
+    @property
+    def total_ms(self) -> float:
+        """The whole call: input checks, both extractions, matching, copies."""
+
+    @property
+    def left_ms(self) -> float | None:
+        """
+        The left image's extraction, or None where the backend does not time it apart.
+        """
+
+    @property
+    def right_ms(self) -> float | None:
+        """
+        The right image's extraction (it runs first), or None where the backend does not time it apart.
+        """
+
+    @property
+    def stereo_matching_ms(self) -> float | None:
+        """
+        Stereo matching, or None: a call without a calibration, or the cuda backend.
+        """
+
+    def __repr__(self) -> str: ...
+
 def cuda_available() -> bool:
     """
     Whether backend="cuda" can work here.
@@ -175,6 +210,62 @@ class Extractor:
         StereoFeatures
             left and right as (keypoints, descriptors), and u_right and depth: float32, one per left
             keypoint, -1 where unmatched.
+
+        Raises
+        ------
+        ValueError
+            An image that is not a 2-D uint8 array, or images of unequal size.
+        RuntimeError
+            A CUDA failure (backend "cuda").
+        """
+
+    @overload
+    def extract_stereo_timed(self, left: Annotated[NDArray, dict(device='cpu', writable=False)], right: Annotated[NDArray, dict(device='cpu', writable=False)], left_lapping: tuple[int, int] | None = None, right_lapping: tuple[int, int] | None = None) -> tuple[StereoFeatures, ExtractionTimes]:
+        """
+        extract_stereo(left, right, left_lapping, right_lapping), timed: the same features and
+        where the call's time went.
+
+        Parameters
+        ----------
+        left, right : numpy.ndarray
+            2-D uint8 arrays of equal size.
+        left_lapping, right_lapping : tuple[int, int] or None
+            Each image's lapping area, as in extract(); None (the default) is none.
+
+        Returns
+        -------
+        tuple[StereoFeatures, ExtractionTimes]
+            The features extract_stereo returns, and the call's times: total_ms always; left_ms and
+            right_ms on the reference and portable backends, None on cuda; stereo_matching_ms None
+            (nothing is matched).
+
+        Raises
+        ------
+        ValueError
+            An image that is not a 2-D uint8 array, or images of unequal size.
+        RuntimeError
+            A CUDA failure (backend "cuda").
+        """
+
+    @overload
+    def extract_stereo_timed(self, left: Annotated[NDArray, dict(device='cpu', writable=False)], right: Annotated[NDArray, dict(device='cpu', writable=False)], calibration: StereoCalibration) -> tuple[StereoFeatures, ExtractionTimes]:
+        """
+        extract_stereo(left, right, calibration), timed: the same features and matches, and
+        where the call's time went.
+
+        Parameters
+        ----------
+        left, right : numpy.ndarray
+            2-D uint8 arrays of equal size.
+        calibration : StereoCalibration
+            The pair's fx and bf.
+
+        Returns
+        -------
+        tuple[StereoFeatures, ExtractionTimes]
+            The StereoFeatures extract_stereo returns, and the call's times: total_ms always; left_ms,
+            right_ms and stereo_matching_ms on the reference and portable backends (their sum is at
+            most total_ms), None on cuda (one device submission, not timed apart).
 
         Raises
         ------

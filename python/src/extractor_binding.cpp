@@ -11,6 +11,7 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "orbgpu/extraction_times.hpp"
 #include "orbgpu/extractor.hpp"
 #include "py_extractor.hpp"
 #include "py_values.hpp"
@@ -114,6 +115,30 @@ ValueError
 RuntimeError
     A CUDA failure (backend "cuda").)";
 
+constexpr const char* kExtractStereoTimedDoc = R"(extract_stereo(left, right, left_lapping, right_lapping), timed: the same features and
+where the call's time went.
+
+Parameters
+----------
+left, right : numpy.ndarray
+    2-D uint8 arrays of equal size.
+left_lapping, right_lapping : tuple[int, int] or None
+    Each image's lapping area, as in extract(); None (the default) is none.
+
+Returns
+-------
+tuple[StereoFeatures, ExtractionTimes]
+    The features extract_stereo returns, and the call's times: total_ms always; left_ms and
+    right_ms on the reference and portable backends, None on cuda; stereo_matching_ms None
+    (nothing is matched).
+
+Raises
+------
+ValueError
+    An image that is not a 2-D uint8 array, or images of unequal size.
+RuntimeError
+    A CUDA failure (backend "cuda").)";
+
 DescriptorRounding parse_rounding(const std::string& name) {
   if (name == "separate") return DescriptorRounding::Separate;
   if (name == "fused") return DescriptorRounding::Fused;
@@ -202,6 +227,20 @@ void bind_extractor(nb::module_& m) {
            },
            "left"_a, "right"_a, "left_lapping"_a = nb::none(), "right_lapping"_a = nb::none(),
            kExtractStereoDoc)
+      .def("extract_stereo_timed",
+           [](PyExtractor& self, const AnyArray& left, const AnyArray& right,
+              const Lapping& left_lapping, const Lapping& right_lapping) {
+             const cv::Mat l = image_from_array(left, "left image");
+             const cv::Mat r = image_from_array(right, "right image");
+             ExtractionTimes times;
+             const StereoFeatures s = self.run([&](Extractor& e) {
+               return e.extract_stereo(l, r, lapping_area(left_lapping), lapping_area(right_lapping), times);
+             });
+             self.set_mono_count(s.left.mono_count);
+             return std::make_pair(to_python(s), times);
+           },
+           "left"_a, "right"_a, "left_lapping"_a = nb::none(), "right_lapping"_a = nb::none(),
+           kExtractStereoTimedDoc)
       .def("pyramid", [](PyExtractor& self) { return pyramid_arrays(self); },
            "The last extracted image's pyramid, as ORB-SLAM3's mvImagePyramid.\n\n"
            "Returns\n-------\nlist[numpy.ndarray]\n    One 2-D uint8 array (a copy) per level, level 0 first;\n"

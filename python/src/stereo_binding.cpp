@@ -1,6 +1,6 @@
 // Rectified-stereo matching (orbgpu/stereo.hpp, stereo_dump.hpp): StereoCalibration and its
-// settings files, the calibrated Extractor.extract_stereo, Extractor.stereo_pyramid, the bare
-// match_stereo and the stereo dump format.
+// settings files, the calibrated Extractor.extract_stereo and extract_stereo_timed,
+// Extractor.stereo_pyramid, the bare match_stereo and the stereo dump format.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -11,6 +11,7 @@
 #include <nanobind/stl/vector.h>
 
 #include "arrays.hpp"
+#include "orbgpu/extraction_times.hpp"
 #include "orbgpu/stereo.hpp"
 #include "orbgpu/stereo_dump.hpp"
 #include "py_extractor.hpp"
@@ -39,6 +40,14 @@ nb::dict stereo_dump_dict(const StereoDump& d) {
   out["calibration"] = d.calibration;
   out["u_right"] = floats_to_array(d.matches.u_right);
   out["depth"] = floats_to_array(d.matches.depth);
+  return out;
+}
+
+// A calibrated pair: both sides and the matches.
+PyStereoFeatures matched_to_python(const StereoFeatures& s) {
+  PyStereoFeatures out = to_python(s);
+  out.u_right = floats_to_array(s.matches.u_right);
+  out.depth = floats_to_array(s.matches.depth);
   return out;
 }
 
@@ -86,10 +95,7 @@ ValueError
              const StereoFeatures s =
                  self.run([&](Extractor& e) { return e.extract_stereo(l, r, calibration); });
              self.set_mono_count(s.left.mono_count);
-             PyStereoFeatures out = to_python(s);
-             out.u_right = floats_to_array(s.matches.u_right);
-             out.depth = floats_to_array(s.matches.depth);
-             return out;
+             return matched_to_python(s);
            },
            "left"_a, "right"_a, "calibration"_a,
            R"(A rectified pinhole pair as ORB-SLAM3's stereo Frame processes it: both images
@@ -107,6 +113,41 @@ Returns
 StereoFeatures
     left and right as (keypoints, descriptors), and u_right and depth: float32, one per left
     keypoint, -1 where unmatched.
+
+Raises
+------
+ValueError
+    An image that is not a 2-D uint8 array, or images of unequal size.
+RuntimeError
+    A CUDA failure (backend "cuda").)")
+      .def("extract_stereo_timed",
+           [](PyExtractor& self, const AnyArray& left, const AnyArray& right,
+              const StereoCalibration& calibration) {
+             const cv::Mat l = image_from_array(left, "left image");
+             const cv::Mat r = image_from_array(right, "right image");
+             ExtractionTimes times;
+             const StereoFeatures s =
+                 self.run([&](Extractor& e) { return e.extract_stereo(l, r, calibration, times); });
+             self.set_mono_count(s.left.mono_count);
+             return std::make_pair(matched_to_python(s), times);
+           },
+           "left"_a, "right"_a, "calibration"_a,
+           R"(extract_stereo(left, right, calibration), timed: the same features and matches, and
+where the call's time went.
+
+Parameters
+----------
+left, right : numpy.ndarray
+    2-D uint8 arrays of equal size.
+calibration : StereoCalibration
+    The pair's fx and bf.
+
+Returns
+-------
+tuple[StereoFeatures, ExtractionTimes]
+    The StereoFeatures extract_stereo returns, and the call's times: total_ms always; left_ms,
+    right_ms and stereo_matching_ms on the reference and portable backends (their sum is at
+    most total_ms), None on cuda (one device submission, not timed apart).
 
 Raises
 ------
