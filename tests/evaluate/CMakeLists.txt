@@ -15,7 +15,7 @@ else()
   endif()
   set(evaluate_python ${Python3_EXECUTABLE})
 endif()
-foreach(case suite_parsing kitti_ground_truth kitti_target stage_samples resume report_matches_eval quick
+foreach(case suite_parsing kitti_ground_truth kitti_target stage_samples resume report_matches_eval jobs quick
              python_choice)
   add_test(NAME evaluate.${case}
            COMMAND ${evaluate_python} ${CMAKE_CURRENT_SOURCE_DIR}/test_evaluate.py ${case}

@@ -1,7 +1,7 @@
 """orbgpu-evaluate: suite files, resuming, the report against orbgpu-eval, the --quick suite.
 
 Usage: test_evaluate.py CASE BIN_DIR WORK_DIR (CASE: suite_parsing, kitti_ground_truth, kitti_target,
-stage_samples, resume, report_matches_eval, quick, python_choice). BIN_DIR holds orbgpu-evaluate and the tools it drives; its modules are
+stage_samples, resume, report_matches_eval, jobs, quick, python_choice). BIN_DIR holds orbgpu-evaluate and the tools it drives; its modules are
 imported from BIN_DIR/../share/orbgpu/evaluate."""
 
 import json
@@ -419,6 +419,58 @@ class ReportMatchesEval(unittest.TestCase):
             self.assertAlmostEqual(rmse, run["ate_se3"], delta=1e-9 * max(1.0, run["ate_se3"]))
 
 
+class Jobs(unittest.TestCase):
+    """--jobs: the --sequential runs share the cores, the threaded runs run alone, and nothing the
+    sequential runs compute depends on it."""
+
+    def test_parallel_work_computes_the_same(self):
+        work = fresh_dir("jobs")
+        line = TINY_SUITE.splitlines()[1]
+        suite = write(os.path.join(work, "two.suite"),
+                      line.replace("tiny ", "one  ") + "\n" + line.replace("tiny ", "two  ").replace("handheld 1 1", "loop 2 1") + "\n")
+        outputs = {}
+        for jobs in ("1", "2"):
+            out = os.path.join(work, f"jobs-{jobs}")
+            if jobs == "2":  # the same rendered sequences (a moved cache is reused), to save the time
+                shutil.copytree(os.path.join(outputs["1"][0], "sequences"), os.path.join(out, "sequences"))
+            result = evaluate(suite, "--out", out, "--runs", "1", "--backends", "reference", "--jobs", jobs,
+                              "--no-figures")
+            self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+            self.assertEqual(result.stdout.count("frames tracked"), 4, result.stdout)
+            outputs[jobs] = (out, json.load(open(os.path.join(out, "report.json"), encoding="utf-8")))
+        (out1, report1), (out2, report2) = outputs["1"], outputs["2"]
+        self.assertEqual([s["name"] for s in report2["sequences"]], ["one", "two"])
+        for name in ("one", "two"):
+            trajectories = [open(os.path.join(out, "runs", name, "reference", "sequential", "CameraTrajectory.txt"),
+                                 "rb").read() for out in (out1, out2)]
+            self.assertEqual(trajectories[0], trajectories[1], name)
+        for s1, s2 in zip(report1["sequences"], report2["sequences"]):
+            sequential1, sequential2 = (s["backends"]["reference"]["sequential"] for s in (s1, s2))
+            for key in ("ate_se3", "ate_sim3", "rpe_trans", "t_rel", "tracked"):
+                self.assertEqual(sequential1[key], sequential2[key], key)
+        # The two sequential runs ran side by side; no threaded run shared the machine with another run of ours.
+        intervals = []
+        for name in ("one", "two"):
+            for label in ("threaded-1", "sequential"):
+                mark = json.load(open(os.path.join(out2, "runs", name, "reference", label, "finished.json"), encoding="utf-8"))
+                intervals.append((f"{name} {label}", mark["started_at"], mark["ended_at"]))
+        for run, start, end in intervals:
+            if "threaded" not in run:
+                continue
+            for other, other_start, other_end in intervals:
+                if other != run:
+                    self.assertTrue(other_end <= start or other_start >= end, f"{run} overlapped {other}")
+        (_, one_start, one_end), (_, two_start, two_end) = [i for i in intervals if "sequential" in i[0]]
+        self.assertLess(max(one_start, two_start), min(one_end, two_end), "the sequential runs did not overlap")
+
+    def test_bad_jobs(self):
+        out = os.path.join(fresh_dir("jobs_bad"), "out")
+        result = evaluate("synthetic-euroc", "--quick", "--out", out, "--jobs", "0")
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("--jobs must be at least 1", result.stderr)
+        self.assertFalse(os.path.exists(out))
+
+
 class Quick(unittest.TestCase):
     def test_quick_suite_end_to_end(self):
         out = fresh_dir("quick")
@@ -527,7 +579,7 @@ if __name__ == "__main__":
     classes = {"suite_parsing": SuiteParsing, "kitti_ground_truth": KittiGroundTruth, "kitti_target": KittiTarget,
                "stage_samples": StageSamples,
                "resume": Resume,
-               "report_matches_eval": ReportMatchesEval, "quick": Quick, "python_choice": PythonChoice}
+               "report_matches_eval": ReportMatchesEval, "jobs": Jobs, "quick": Quick, "python_choice": PythonChoice}
     os.makedirs(WORK_DIR, exist_ok=True)
     suite = unittest.defaultTestLoader.loadTestsFromTestCase(classes[CASE])
     outcome = unittest.TextTestRunner(verbosity=2).run(suite)

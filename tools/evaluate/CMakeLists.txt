@@ -2,7 +2,7 @@
 # top view) that drives orbgpu-synth, orbgpu-slam and orbgpu-eval over a suite of sequences.
 # The build tree gets the installed layout: bin/orbgpu-evaluate, share/orbgpu/evaluate/{orbgpu_evaluate,suites}.
 set(ORBGPU_EVALUATE_MODULES __init__.py cli.py figures.py interpreter.py machine.py report.py results.py runs.py
-    suite.py tools.py)
+    scheduler.py suite.py tools.py)
 set(ORBGPU_EVALUATE_SUITES synthetic-euroc synthetic-kitti euroc tumvi kitti)
 set(evaluate_share ${PROJECT_BINARY_DIR}/share/orbgpu/evaluate)
 set(copied)

@@ -5,12 +5,14 @@ import datetime
 import os
 import subprocess
 import sys
+import threading
 import time
 from typing import List, Optional, Tuple
 
 from . import figures, interpreter, report
 from .machine import describe_machine
 from .runs import RunSpec, SequenceUnavailable, execute_run, prepare_sequence, run_folder
+from .scheduler import Scheduler, available_cores
 from .suite import BACKENDS, SuiteError, load_suite
 from .tools import ToolError, Tools, gpu_present, synth_presets
 
@@ -41,11 +43,17 @@ def _parse_arguments(argv: List[str], suites_dir: str):
     parser.add_argument("--only", default=None,
                         help="comma-separated names of the suite's sequences to run (default: all)")
     parser.add_argument("--no-figures", action="store_true", help="no PNG figures")
+    parser.add_argument("--jobs", type=int, default=available_cores(),
+                        help="--sequential runs side by side (default: the cores available, here "
+                             f"{available_cores()}); they run after every threaded run, which always runs alone "
+                             "(its result depends on the load). 1: one run at a time")
     parser.add_argument("--version", action="store_true",
                         help="the version of the orbgpu tools it drives (orbgpu-slam's), then exit")
     args = parser.parse_args(argv)
     if args.runs is not None and args.runs < 1:
         parser.error("--runs must be at least 1")
+    if args.jobs < 1:
+        parser.error("--jobs must be at least 1")
     if args.backends is not None:
         chosen = args.backends.split(",")
         unknown = [b for b in chosen if b not in BACKENDS]
@@ -56,8 +64,121 @@ def _parse_arguments(argv: List[str], suites_dir: str):
     return args
 
 
+_print_lock = threading.Lock()
+
+
 def _progress(message: str) -> None:
-    print(f"orbgpu-evaluate: {message}", flush=True)
+    with _print_lock:  # the scheduler's workers report too
+        print(f"orbgpu-evaluate: {message}", flush=True)
+
+
+def _run_plan(plan, runs: int, args, tools: Tools, presets, out_dir: str, total: int, scheduler: "Scheduler"):
+    """Renders and runs every sequence of the plan; returns (the report's sequences, failed runs).
+
+    The order: each sequence is rendered (orbgpu-synth uses every core) and its threaded runs run
+    one at a time, with nothing else of ours running beside them (their results depend on the
+    load); then all --sequential runs, up to scheduler.jobs side by side (they are deterministic:
+    sharing the cores changes nothing they compute). Each sequence's summary and figures follow
+    once its runs have finished; the report keeps the suite's order."""
+    sequences_report = []
+    failures = 0
+    cuda_built = [True]  # until orbgpu-slam says otherwise
+    done = 0
+    ready = []  # sequences whose threaded runs have finished: (entry, item, backends, sequence, outcomes)
+
+    def report_run(prefix: str, spec: RunSpec, sequence) -> Tuple[str, Optional[str]]:
+        """('ok' | 'kept' | 'failed' | 'no cuda', error) of one run, reported as it ends."""
+        started = time.monotonic()
+        try:
+            finished = execute_run(spec, sequence, tools, out_dir)
+        except RuntimeError as error:
+            if spec.backend == "cuda" and "built without CUDA" in str(error):
+                cuda_built[0] = False
+                _progress(f"{prefix}: skipped, orbgpu-slam was built without CUDA")
+                return "no cuda", None
+            _progress(f"{prefix}: FAILED: {error}")
+            return "failed", f"{spec.backend} {spec.label}: {error}"
+        if finished is None:
+            _progress(f"{prefix}: finished earlier, kept")
+            return "kept", None
+        run = report.read_run(finished)
+        _progress(f"{prefix}: {run['tracked']}/{run['frames']} frames tracked, ATE SE(3) "
+                  f"{report.format_cm(run['ate_se3'])} cm, {report.format_number(run['fps'], 1)} FPS "
+                  f"({time.monotonic() - started:.0f} s)")
+        return "ok", None
+
+    for entry, backends, skipped in plan:
+        item = {"name": entry.name, "grade": entry.grade, "mode": entry.mode, "source": entry.source.describe(),
+                "backends_skipped": skipped}
+        sequences_report.append(item)
+        try:
+            sequence = prepare_sequence(entry, tools, presets, out_dir, os.path.abspath(args.datasets), _progress)
+        except SequenceUnavailable as reason:
+            text = str(reason)
+            item.update(status="preset not available" if text.startswith("preset not available") else "absent",
+                        detail=text)
+            done += (runs + 1) * len(backends)
+            _progress(f"{entry.name}: {text}")
+            continue
+        except RuntimeError as error:
+            item.update(status="failed", detail=str(error))
+            failures += 1
+            done += (runs + 1) * len(backends)
+            _progress(str(error))
+            continue
+        item.update(status="ok", folder=sequence.folder, ground_truth=sequence.ground_truth,
+                    body_frame=sequence.body_frame, windows=list(sequence.windows), kind=sequence.kind)
+        outcomes = []
+        for backend in backends:
+            for i in range(1, runs + 1):
+                done += 1
+                prefix = f"[{done}/{total}] {entry.name} {backend} threaded-{i}"
+                if backend == "cuda" and not cuda_built[0]:
+                    _progress(f"{prefix}: skipped, orbgpu-slam was built without CUDA")
+                    continue
+                outcomes.append(report_run(prefix, RunSpec(entry, backend, False, i), sequence))
+        ready.append((entry, item, backends, sequence, outcomes))
+
+    for entry, item, backends, sequence, outcomes in ready:
+        for backend in backends:
+            done += 1
+            prefix = f"[{done}/{total}] {entry.name} {backend} sequential"
+            if backend == "cuda" and not cuda_built[0]:
+                _progress(f"{prefix}: skipped, orbgpu-slam was built without CUDA")
+                continue
+            outcomes.append(scheduler.submit(report_run, prefix, RunSpec(entry, backend, True, 0), sequence))
+    for entry, item, backends, sequence, outcomes in ready:
+        run_errors = []
+        for outcome in outcomes:
+            _, error = outcome.result() if hasattr(outcome, "result") else outcome
+            if error is not None:
+                run_errors.append(error)
+        failures += len(run_errors)
+        _summarize(entry, item, backends, sequence, runs, run_errors, cuda_built[0], args, tools, out_dir)
+    return sequences_report, failures
+
+
+def _summarize(entry, item: dict, backends: List[str], sequence, runs: int, run_errors: List[str], cuda_built: bool,
+               args, tools: Tools, out_dir: str) -> None:
+    """The report's entry of a sequence whose runs have finished: summaries, gaps, figures."""
+    if "cuda" in backends and not cuda_built:
+        backends.remove("cuda")
+        item["backends_skipped"].append("cuda (orbgpu-slam built without CUDA)")
+    backends_report = {}
+    for backend in backends:
+        threaded = [run_folder(out_dir, RunSpec(entry, backend, False, i)) for i in range(1, runs + 1)]
+        threaded = [f for f in threaded if os.path.isdir(f)]
+        sequential = run_folder(out_dir, RunSpec(entry, backend, True, 0))
+        backends_report[backend] = report.backend_summary(threaded, sequential if os.path.isdir(sequential) else None)
+    item["backends"] = backends_report
+    item["gap"] = report.gaps(backends_report)
+    item["kitti_target_met"] = {backend: report.kitti_target_met(sequence.windows, summary)
+                                for backend, summary in backends_report.items()}
+    if run_errors:
+        item["run_errors"] = run_errors
+    if not args.no_figures:
+        item["figures"] = figures.sequence_figures(tools, sequence, backends_report,
+                                                   os.path.join(out_dir, "figures", entry.name))
 
 
 def _print_version(bin_dir: str) -> int:
@@ -128,79 +249,11 @@ def main(argv: List[str], suites_dir: str, python: Optional[Tuple[str, str]] = N
     _progress(f"suite {suite.path}: {len(entries)} sequence(s), {total} run(s) "
               f"({runs} threaded + 1 sequential per backend), output {out_dir}")
 
-    sequences_report = []
-    failures = 0
-    cuda_built = True  # until orbgpu-slam says otherwise
-    done = 0
-    for entry, backends, skipped in plan:
-        item = {"name": entry.name, "grade": entry.grade, "mode": entry.mode, "source": entry.source.describe(),
-                "backends_skipped": skipped}
-        try:
-            sequence = prepare_sequence(entry, tools, presets, out_dir, os.path.abspath(args.datasets), _progress)
-        except SequenceUnavailable as reason:
-            text = str(reason)
-            item.update(status="preset not available" if text.startswith("preset not available") else "absent",
-                        detail=text)
-            done += (runs + 1) * len(backends)
-            _progress(f"{entry.name}: {text}")
-            sequences_report.append(item)
-            continue
-        except RuntimeError as error:
-            item.update(status="failed", detail=str(error))
-            failures += 1
-            done += (runs + 1) * len(backends)
-            _progress(str(error))
-            sequences_report.append(item)
-            continue
-        item.update(status="ok", folder=sequence.folder, ground_truth=sequence.ground_truth,
-                    body_frame=sequence.body_frame, windows=list(sequence.windows), kind=sequence.kind)
-        run_errors = []
-        for backend in backends:
-            specs = [RunSpec(entry, backend, False, i) for i in range(1, runs + 1)] + [RunSpec(entry, backend, True, 0)]
-            for spec in specs:
-                done += 1
-                prefix = f"[{done}/{total}] {entry.name} {backend} {spec.label}"
-                if backend == "cuda" and not cuda_built:
-                    _progress(f"{prefix}: skipped, orbgpu-slam was built without CUDA")
-                    continue
-                started = time.monotonic()
-                try:
-                    finished = execute_run(spec, sequence, tools, out_dir)
-                except RuntimeError as error:
-                    if backend == "cuda" and "built without CUDA" in str(error):
-                        cuda_built = False
-                        _progress(f"{prefix}: skipped, orbgpu-slam was built without CUDA")
-                        continue
-                    failures += 1
-                    run_errors.append(f"{backend} {spec.label}: {error}")
-                    _progress(f"{prefix}: FAILED: {error}")
-                    continue
-                if finished is None:
-                    _progress(f"{prefix}: finished earlier, kept")
-                    continue
-                run = report.read_run(finished)
-                _progress(f"{prefix}: {run['tracked']}/{run['frames']} frames tracked, ATE SE(3) "
-                          f"{report.format_cm(run['ate_se3'])} cm, {report.format_number(run['fps'], 1)} FPS "
-                          f"({time.monotonic() - started:.0f} s)")
-        if "cuda" in backends and not cuda_built:
-            backends.remove("cuda")
-            item["backends_skipped"].append("cuda (orbgpu-slam built without CUDA)")
-        backends_report = {}
-        for backend in backends:
-            threaded = [run_folder(out_dir, RunSpec(entry, backend, False, i)) for i in range(1, runs + 1)]
-            threaded = [f for f in threaded if os.path.isdir(f)]
-            sequential = run_folder(out_dir, RunSpec(entry, backend, True, 0))
-            backends_report[backend] = report.backend_summary(threaded, sequential if os.path.isdir(sequential) else None)
-        item["backends"] = backends_report
-        item["gap"] = report.gaps(backends_report)
-        item["kitti_target_met"] = {backend: report.kitti_target_met(sequence.windows, summary)
-                                    for backend, summary in backends_report.items()}
-        if run_errors:
-            item["run_errors"] = run_errors
-        if not args.no_figures:
-            item["figures"] = figures.sequence_figures(tools, sequence, backends_report,
-                                                       os.path.join(out_dir, "figures", entry.name))
-        sequences_report.append(item)
+    scheduler = Scheduler(args.jobs)
+    try:
+        sequences_report, failures = _run_plan(plan, runs, args, tools, presets, out_dir, total, scheduler)
+    finally:
+        scheduler.close()
 
     result = {"tool": "orbgpu-evaluate",
               "suite": {"name": os.path.basename(suite.path).rsplit(".suite", 1)[0], "file": suite.path,

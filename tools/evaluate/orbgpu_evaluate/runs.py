@@ -192,6 +192,7 @@ def execute_run(spec: RunSpec, sequence: Sequence, tools: Tools, out_dir: str) -
     shutil.rmtree(folder, ignore_errors=True)
     os.makedirs(partial)
     started = time.monotonic()
+    started_at = time.time()
     log = os.path.join(partial, "slam.log")
     status = _run_tool(command, log)
     if status != 0:
@@ -204,6 +205,7 @@ def execute_run(spec: RunSpec, sequence: Sequence, tools: Tools, out_dir: str) -
         if evaluate_trajectory(tools, sequence, trajectory, align, json_file, eval_log) != 0:
             evaluation[align] = _tail(eval_log, 1)  # e.g. too few poses to align: reported as n/a
     with open(os.path.join(partial, FINISHED_MARK), "w", encoding="utf-8") as f:
-        json.dump({"settings": settings, "command": command, "wall_s": time.monotonic() - started, "eval_errors": evaluation}, f, indent=1)
+        json.dump({"settings": settings, "command": command, "wall_s": time.monotonic() - started,
+                   "started_at": started_at, "ended_at": time.time(), "eval_errors": evaluation}, f, indent=1)
     os.replace(partial, folder)
     return folder
