@@ -84,7 +84,7 @@ def _run_plan(plan, runs: int, args, tools: Tools, presets, out_dir: str, total:
     failures = 0
     cuda_built = [True]  # until orbgpu-slam says otherwise
     done = 0
-    ready = []  # sequences whose threaded runs have finished: (entry, item, backends, sequence, outcomes)
+    ready = []  # sequences whose threaded runs have finished: (entry, item, backends, sequence, errors, futures)
 
     def report_run(prefix: str, spec: RunSpec, sequence) -> Tuple[str, Optional[str]]:
         """('ok' | 'kept' | 'failed' | 'no cuda', error) of one run, reported as it ends."""
@@ -128,7 +128,7 @@ def _run_plan(plan, runs: int, args, tools: Tools, presets, out_dir: str, total:
             continue
         item.update(status="ok", folder=sequence.folder, ground_truth=sequence.ground_truth,
                     body_frame=sequence.body_frame, windows=list(sequence.windows), kind=sequence.kind)
-        outcomes = []
+        errors = []  # of the threaded runs; the sequential runs' come from their futures
         for backend in backends:
             for i in range(1, runs + 1):
                 done += 1
@@ -136,23 +136,20 @@ def _run_plan(plan, runs: int, args, tools: Tools, presets, out_dir: str, total:
                 if backend == "cuda" and not cuda_built[0]:
                     _progress(f"{prefix}: skipped, orbgpu-slam was built without CUDA")
                     continue
-                outcomes.append(report_run(prefix, RunSpec(entry, backend, False, i), sequence))
-        ready.append((entry, item, backends, sequence, outcomes))
+                errors.append(report_run(prefix, RunSpec(entry, backend, False, i), sequence)[1])
+        ready.append((entry, item, backends, sequence, errors, []))
 
-    for entry, item, backends, sequence, outcomes in ready:
+    for entry, item, backends, sequence, _, futures in ready:
         for backend in backends:
             done += 1
             prefix = f"[{done}/{total}] {entry.name} {backend} sequential"
             if backend == "cuda" and not cuda_built[0]:
                 _progress(f"{prefix}: skipped, orbgpu-slam was built without CUDA")
                 continue
-            outcomes.append(scheduler.submit(report_run, prefix, RunSpec(entry, backend, True, 0), sequence))
-    for entry, item, backends, sequence, outcomes in ready:
-        run_errors = []
-        for outcome in outcomes:
-            _, error = outcome.result() if hasattr(outcome, "result") else outcome
-            if error is not None:
-                run_errors.append(error)
+            futures.append(scheduler.submit(report_run, prefix, RunSpec(entry, backend, True, 0), sequence))
+    for entry, item, backends, sequence, errors, futures in ready:
+        errors += [future.result()[1] for future in futures]
+        run_errors = [error for error in errors if error is not None]
         failures += len(run_errors)
         _summarize(entry, item, backends, sequence, runs, run_errors, cuda_built[0], args, tools, out_dir)
     return sequences_report, failures
