@@ -28,6 +28,7 @@ add_library(orbgpu_slam STATIC
   loop_correction.cpp
   loop_snapshot.cpp
   loop_verification.cpp
+  lost_frame_describer.cpp
   map.cpp
   map_file.cpp
   map_point.cpp

@@ -4,8 +4,10 @@
 #include <ctime>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "inertial_mapping.hpp"
+#include "lost_frame_describer.hpp"
 #include "orbgpu/slam/imu_preintegration.hpp"
 #include "orbgpu/slam/local_bundle_adjustment.hpp"
 
@@ -26,6 +28,7 @@ SlamSystem::SlamSystem(FrameContext context, SlamConfig config, std::unique_ptr<
                        std::unique_ptr<vpr::GlobalDescriptor> relocalization_descriptor)
     : context_(std::make_shared<const FrameContext>(std::move(context))), config_(config), tracker_(map_, config),
       mapper_(map_, !config.sequential) {
+  const bool describes_lost_frames = relocalization_descriptor != nullptr;
   context_->camera.validate();
   if (context_->vocabulary) {
     if (!(config_.relocalization_timeout_s >= 0))
@@ -53,6 +56,9 @@ SlamSystem::SlamSystem(FrameContext context, SlamConfig config, std::unique_ptr<
     if (loop_closer_->uses_images())
       relocalizer_->set_global_candidates(
           [closer = loop_closer_.get()](const Frame& frame) { return closer->relocalization_candidates(frame); });
+    if (loop_closer_->uses_images() && describes_lost_frames && !config_.sequential)
+      lost_frame_describer_ = std::make_unique<detail::LostFrameDescriber>(
+          [closer = loop_closer_.get()](const cv::Mat& image) { return closer->describe_lost_frame(image); });
   }
   if (inertial_ || loop_closer_)
     mapper_.set_keyframe_hook([this](KeyFrame* kf) {
@@ -157,6 +163,9 @@ MapFileSummary SlamSystem::save_map(const std::filesystem::path& file) {
 
 FrameReport SlamSystem::process(std::int64_t timestamp_ns, StereoFeatures features, const ImuMeasurements& imu,
                                 const cv::Mat& left_image) {
+  // Before anything changes: an error of the describer's thread leaves this frame to a new call.
+  if (lost_frame_describer_)
+    if (auto ready = lost_frame_describer_->take()) lost_descriptor_ = std::move(*ready);
   if (!left_image.empty() && left_image.type() != CV_8UC1)
     throw std::invalid_argument("the left image must be CV_8UC1 (8-bit gray)");
   if (next_frame_id_ > 0 && timestamp_ns <= last_timestamp_ns_)
@@ -184,12 +193,22 @@ FrameReport SlamSystem::process(std::int64_t timestamp_ns, StereoFeatures featur
   const int queued = mapper_.queued();
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = thread_cpu_ms();
-  // A lost frame's CNN descriptor before the map's lock: under it, local mapping and loop
-  // closing would wait for the network (hundreds of milliseconds on a CPU). Only this thread
-  // changes the tracker's state; a frame without features is not relocalized.
+  // A lost frame's CNN descriptor outside the map's lock: under it, local mapping and loop
+  // closing would wait for the network (hundreds of milliseconds on a CPU). Sequential, it is
+  // computed here for this frame; threaded, on the describer's thread, and this frame gets the
+  // newest one finished (of an earlier lost frame), so that tracking does not wait for it either.
+  // Only this thread changes the tracker's state; a frame without features is not relocalized.
   const TrackingState state = tracker_.state();
-  if (loop_closer_ && frame.size() > 0 && (state == TrackingState::Lost || state == TrackingState::Relocalizing))
+  const bool describable =
+      loop_closer_ && frame.size() > 0 && (state == TrackingState::Lost || state == TrackingState::Relocalizing);
+  if (lost_frame_describer_) {
+    if (describable) {
+      frame.place_descriptor = std::exchange(lost_descriptor_, {});
+      if (!left_image.empty()) lost_frame_describer_->submit(left_image.clone());  // the caller may reuse its buffer
+    }
+  } else if (describable) {
     frame.place_descriptor = loop_closer_->describe_lost_frame(left_image);
+  }
   TrackResult result;
   {
     std::lock_guard<std::mutex> lock(map_.mutex());
@@ -212,6 +231,8 @@ FrameReport SlamSystem::process(std::int64_t timestamp_ns, StereoFeatures featur
   report.keyframe = result.new_keyframe != nullptr;
   report.new_map = result.initialized;
   report.relocalized = result.relocalized;
+  if (lost_frame_describer_ && result.state != TrackingState::Lost && result.state != TrackingState::Relocalizing)
+    forget_lost_descriptors();
 
   if (result.new_keyframe) {
     const auto t1 = std::chrono::steady_clock::now();
@@ -230,6 +251,7 @@ FrameReport SlamSystem::process(std::int64_t timestamp_ns, StereoFeatures featur
     mapper_.reset();
     if (inertial_) inertial_->reset();
     if (loop_closer_) loop_closer_->reset();
+    if (lost_frame_describer_) forget_lost_descriptors();
   }
   // Only the last sample is needed again: it starts the next interval's interpolation.
   if (imu_.size() > 1) imu_.erase(imu_.begin(), imu_.end() - 1);
@@ -239,6 +261,11 @@ FrameReport SlamSystem::process(std::int64_t timestamp_ns, StereoFeatures featur
     report.map_points = static_cast<int>(map_.point_count());
   }
   return report;
+}
+
+void SlamSystem::forget_lost_descriptors() {
+  lost_frame_describer_->cancel();
+  lost_descriptor_.clear();
 }
 
 std::vector<PoseStamped> SlamSystem::camera_trajectory() {

@@ -20,6 +20,7 @@ add_executable(orbgpu_slam_tests
   test_inertial_local_ba.cpp
   test_keyframe_decision.cpp
   test_local_bundle_adjustment.cpp
+  test_lost_frame_describer.cpp
   test_loop_closing.cpp
   test_map.cpp
   test_map_file.cpp

@@ -28,9 +28,9 @@ struct Frame {
   NavState nav;
   bool has_nav = false;
   std::shared_ptr<const ImuPreintegration> imu_from_last_frame, imu_from_last_keyframe;
-  // --place-recognition cnn, a lost frame: the CNN descriptor of its left image, computed before
-  // the map's lock is taken (LoopCloser::describe_lost_frame), for the retriever's relocalization
-  // candidates; empty otherwise.
+  // --place-recognition cnn, a lost frame: the CNN descriptor of its left image (threaded: of an
+  // earlier lost frame's, the newest finished), computed outside the map's lock
+  // (LoopCloser::describe_lost_frame), for the retriever's relocalization candidates; else empty.
   std::vector<float> place_descriptor;
 
   Frame() = default;

@@ -131,7 +131,7 @@ class LoopCloser {
   // vocabulary; `inertial`: stereo-inertial run (the correction is 4-DoF once the IMU is initialized).
   // `descriptor`: the CNN global descriptor for the retriever's candidate step (null: BoW);
   // `frame_descriptor`: another instance of the same model for relocalization_candidates() (it
-  // runs in the tracking thread; null: none).
+  // runs in the tracking thread, or threaded in SlamSystem's lost-frame describer; null: none).
   LoopCloser(Map& map, LocalMapper& mapper, Tracker& tracker, const Relocalizer& relocalizer, bool threaded,
              bool inertial, LoopClosingParams params = {}, std::unique_ptr<vpr::GlobalDescriptor> descriptor = nullptr,
              std::unique_ptr<vpr::GlobalDescriptor> frame_descriptor = nullptr);
@@ -150,8 +150,8 @@ class LoopCloser {
   LoopClosingStats stats() const;
   // Whether keyframes need KeyFrame::place_image (a global descriptor is in use).
   bool uses_images() const { return descriptor_ != nullptr; }
-  // A lost frame's descriptor of its left image, for Frame::place_descriptor (the tracking
-  // thread, without the map's lock: on a CPU it takes as long as a keyframe's); empty without a
+  // A lost frame's descriptor of its left image, for Frame::place_descriptor (one thread at
+  // a time, without the map's lock: on a CPU it takes as long as a keyframe's); empty without a
   // frame descriptor or an image, while the retriever holds no keyframe, or when the network
   // throws (counted in the stats).
   std::vector<float> describe_lost_frame(const cv::Mat& left_image);

@@ -52,6 +52,7 @@ struct PoseStamped {
 
 namespace detail {
 class InertialMapping;
+class LostFrameDescriber;
 }
 
 class SlamSystem {
@@ -59,7 +60,10 @@ class SlamSystem {
   // `place_descriptor` (--place-recognition cnn): loop candidates come from the CNN retriever
   // (LoopCloser) instead of the keyframe database; needs a vocabulary and loop closing, else
   // std::invalid_argument. Null: bag of words. `relocalization_descriptor`: a second instance of
-  // the same model, for the relocalization candidates of lost frames (tracking thread; null: BoW's).
+  // the same model, for the relocalization candidates of lost frames (null: BoW's). Sequential, it
+  // describes each lost frame in process(); threaded, it runs on a thread of its own while tracking
+  // goes on, and a lost frame is relocalized with the candidates of the newest descriptor finished
+  // since the previous one (of a frame a few frames back).
   SlamSystem(FrameContext context, SlamConfig config, std::unique_ptr<vpr::GlobalDescriptor> place_descriptor = nullptr,
              std::unique_ptr<vpr::GlobalDescriptor> relocalization_descriptor = nullptr);
   ~SlamSystem();
@@ -75,7 +79,10 @@ class SlamSystem {
   // `left_image`: the frame's left image (CV_8UC1), needed with a place descriptor (a keyframe
   // without one gets no global descriptor) and not kept otherwise.
   // Throws std::invalid_argument for timestamps that do not increase or a left image that is
-  // not CV_8UC1.
+  // not CV_8UC1. Threaded, an exception that escaped the lost frames' describer thread is rethrown
+  // here, once, before the frame is looked at (nothing changed: the frame can be passed again); the
+  // network's own errors (std::exception) do not escape it: they are counted in the loop-closing
+  // stats and the frame goes on with BoW's candidates, as in sequential mode.
   FrameReport process(std::int64_t timestamp_ns, StereoFeatures features, const ImuMeasurements& imu = {},
                       const cv::Mat& left_image = cv::Mat());
   // Waits until local mapping has processed every keyframe.
@@ -128,6 +135,11 @@ class SlamSystem {
   LocalMapper mapper_;
   std::unique_ptr<detail::InertialMapping> inertial_;
   std::unique_ptr<LoopCloser> loop_closer_;  // with a vocabulary and SlamConfig::loop_closing
+  // Threaded with a relocalization descriptor: lost frames are described on its thread; the
+  // newest descriptor it finished, for the next lost frame with features.
+  std::unique_ptr<detail::LostFrameDescriber> lost_frame_describer_;
+  std::vector<float> lost_descriptor_;
+  void forget_lost_descriptors();  // tracking recovered or the map was reset
   std::shared_ptr<const ImuPreintegration> preintegrate(std::int64_t t0, std::int64_t t1, std::string& note) const;
 
   std::vector<Record> records_;
