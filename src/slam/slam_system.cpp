@@ -195,19 +195,14 @@ FrameReport SlamSystem::process(std::int64_t timestamp_ns, StereoFeatures featur
   const double cpu0 = thread_cpu_ms();
   // A lost frame's CNN descriptor outside the map's lock: under it, local mapping and loop
   // closing would wait for the network (hundreds of milliseconds on a CPU). Sequential, it is
-  // computed here for this frame; threaded, on the describer's thread, and this frame gets the
-  // newest one finished (of an earlier lost frame), so that tracking does not wait for it either.
-  // Only this thread changes the tracker's state; a frame without features is not relocalized.
+  // computed here for this frame; threaded, this frame gets the newest one finished (of an
+  // earlier lost frame), so that tracking does not wait for it either. Only this thread changes
+  // the tracker's state; a frame without features is not relocalized.
   const TrackingState state = tracker_.state();
-  const bool describable =
-      loop_closer_ && frame.size() > 0 && (state == TrackingState::Lost || state == TrackingState::Relocalizing);
-  if (lost_frame_describer_) {
-    if (describable) {
-      frame.place_descriptor = std::exchange(lost_descriptor_, {});
-      if (!left_image.empty()) lost_frame_describer_->submit(left_image.clone());  // the caller may reuse its buffer
-    }
-  } else if (describable) {
-    frame.place_descriptor = loop_closer_->describe_lost_frame(left_image);
+  const bool has_features = frame.size() > 0;
+  if (loop_closer_ && has_features && (state == TrackingState::Lost || state == TrackingState::Relocalizing)) {
+    if (lost_frame_describer_) frame.place_descriptor = std::exchange(lost_descriptor_, {});
+    else frame.place_descriptor = loop_closer_->describe_lost_frame(left_image);
   }
   TrackResult result;
   {
@@ -224,6 +219,14 @@ FrameReport SlamSystem::process(std::int64_t timestamp_ns, StereoFeatures featur
     if (result.new_keyframe && loop_closer_ && loop_closer_->uses_images())
       result.new_keyframe->place_image = left_image.clone();  // the caller may reuse its buffer
   }
+  if (lost_frame_describer_) {
+    // Threaded: a frame still lost after this try (BoW's candidates, or those of an earlier
+    // descriptor) is described on the describer's thread, for a later frame's relocalization.
+    if (result.state != TrackingState::Lost && result.state != TrackingState::Relocalizing)
+      forget_lost_descriptors();
+    else if (has_features && !left_image.empty())
+      lost_frame_describer_->submit(left_image.clone());  // the caller may reuse its buffer
+  }
   report.tracking_ms = ms_since(t0);
   report.tracking_cpu_ms = thread_cpu_ms() - cpu0;
   report.state = result.state;
@@ -231,8 +234,6 @@ FrameReport SlamSystem::process(std::int64_t timestamp_ns, StereoFeatures featur
   report.keyframe = result.new_keyframe != nullptr;
   report.new_map = result.initialized;
   report.relocalized = result.relocalized;
-  if (lost_frame_describer_ && result.state != TrackingState::Lost && result.state != TrackingState::Relocalizing)
-    forget_lost_descriptors();
 
   if (result.new_keyframe) {
     const auto t1 = std::chrono::steady_clock::now();

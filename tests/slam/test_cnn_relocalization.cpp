@@ -342,6 +342,16 @@ TEST(CnnRelocalization, ThreadedTrackingGoesOnWhileALostFrameIsDescribedAndReloc
   for (const std::thread::id id : r.gate->threads()) EXPECT_NE(id, std::this_thread::get_id());
 }
 
+// The dark frames have no features, and the first frame back is relocalized by BoW's
+// candidates at once: nothing is left to describe.
+TEST(CnnRelocalization, ThreadedAFrameRelocalizedAtOnceIsNotDescribed) {
+  ThreadedRoom r(3);
+  ASSERT_NO_FATAL_FAILURE(r.map_then_lose());
+  EXPECT_TRUE(r.feed(Room::pose_at(kTurn * (kMapped - 5)), ThreadedRoom::View::Room).relocalized);
+  r.system.flush();
+  EXPECT_EQ(r.gate->started(), 0);
+}
+
 TEST(CnnRelocalization, ThreadedShutdownWithADescriptionInFlight) {
   auto gate = std::make_shared<DescriberGate>();
   std::thread opener;

@@ -61,9 +61,9 @@ class SlamSystem {
   // (LoopCloser) instead of the keyframe database; needs a vocabulary and loop closing, else
   // std::invalid_argument. Null: bag of words. `relocalization_descriptor`: a second instance of
   // the same model, for the relocalization candidates of lost frames (null: BoW's). Sequential, it
-  // describes each lost frame in process(); threaded, it runs on a thread of its own while tracking
-  // goes on, and a lost frame is relocalized with the candidates of the newest descriptor finished
-  // since the previous one (of a frame a few frames back).
+  // describes each lost frame in process(); threaded, it describes a lost frame that relocalization
+  // left lost on a thread of its own while tracking goes on, and a later lost frame is relocalized
+  // with the candidates of the newest descriptor finished since the previous one.
   SlamSystem(FrameContext context, SlamConfig config, std::unique_ptr<vpr::GlobalDescriptor> place_descriptor = nullptr,
              std::unique_ptr<vpr::GlobalDescriptor> relocalization_descriptor = nullptr);
   ~SlamSystem();
