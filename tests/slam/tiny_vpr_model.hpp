@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <memory>
 #include <random>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -16,34 +18,60 @@
 
 namespace orbgpu::slam::testing {
 
-inline vpr::Network tiny_vpr_network() {
+// Layer makers for the test networks: each reads the output of the layer before it.
+namespace layers {
+
+// A network of the 48 x 72 gray image, without layers yet.
+inline vpr::Network gray_48x72(const std::string& name) {
   vpr::Network net;
-  net.name = "tiny_contrast";
+  net.name = name;
   net.input = {1, 48, 72};
-  vpr::Layer pool;
-  pool.op = vpr::LayerOp::AveragePool;
-  pool.inputs = {0};
-  pool.window.kernel_h = pool.window.kernel_w = 4;
-  pool.window.stride_h = pool.window.stride_w = 4;
-  net.layers.push_back(pool);
-  vpr::Layer contrast;
-  contrast.op = vpr::LayerOp::Conv;
-  contrast.inputs = {1};
+  return net;
+}
+
+// Appends `layer`, reading the network's newest tensor (the input when it has no layer yet).
+inline void append(vpr::Network& net, vpr::Layer layer) {
+  layer.inputs = {static_cast<int>(net.layers.size())};
+  net.layers.push_back(std::move(layer));
+}
+
+inline vpr::Layer of(vpr::LayerOp op) {
+  vpr::Layer layer;
+  layer.op = op;
+  return layer;
+}
+
+// The mean over cells of cell x cell pixels.
+inline vpr::Layer average_pool(int cell) {
+  vpr::Layer pool = of(vpr::LayerOp::AveragePool);
+  pool.window.kernel_h = pool.window.kernel_w = cell;
+  pool.window.stride_h = pool.window.stride_w = cell;
+  return pool;
+}
+
+inline vpr::Layer flatten() { return of(vpr::LayerOp::Flatten); }
+
+inline vpr::Layer l2_normalize() {
+  vpr::Layer normalize = of(vpr::LayerOp::L2Normalize);
+  normalize.eps = 1e-12f;
+  return normalize;
+}
+
+}  // namespace layers
+
+inline vpr::Network tiny_vpr_network() {
+  vpr::Network net = layers::gray_48x72("tiny_contrast");
+  layers::append(net, layers::average_pool(4));
+  // Each cell minus the mean of its 3 x 3 neighbourhood.
+  vpr::Layer contrast = layers::of(vpr::LayerOp::Conv);
   contrast.window.kernel_h = contrast.window.kernel_w = 3;
   contrast.window.pad_top = contrast.window.pad_left = contrast.window.pad_bottom = contrast.window.pad_right = 1;
   contrast.weights.assign(9, -1.0f / 9.0f);
   contrast.weights[4] += 1.0f;
   contrast.bias = {0.0f};
-  net.layers.push_back(contrast);
-  vpr::Layer flatten;
-  flatten.op = vpr::LayerOp::Flatten;
-  flatten.inputs = {2};
-  net.layers.push_back(flatten);
-  vpr::Layer normalize;
-  normalize.op = vpr::LayerOp::L2Normalize;
-  normalize.inputs = {3};
-  normalize.eps = 1e-12f;
-  net.layers.push_back(normalize);
+  layers::append(net, contrast);
+  layers::append(net, layers::flatten());
+  layers::append(net, layers::l2_normalize());
   return net;
 }
 
@@ -54,24 +82,10 @@ inline void write_tiny_vpr_model(const std::filesystem::path& file) { vpr::save_
 // 0.75 (on orbgpu-synth's handheld preset about 0.88 for views 12 frames apart, against about
 // 0.2 with the contrast network), as a lost frame's descriptor needs to find the last keyframes.
 inline vpr::Network thumbnail_vpr_network() {
-  vpr::Network net;
-  net.name = "tiny_thumbnail";
-  net.input = {1, 48, 72};
-  vpr::Layer pool;
-  pool.op = vpr::LayerOp::AveragePool;
-  pool.inputs = {0};
-  pool.window.kernel_h = pool.window.kernel_w = 12;
-  pool.window.stride_h = pool.window.stride_w = 12;
-  net.layers.push_back(pool);
-  vpr::Layer flatten;
-  flatten.op = vpr::LayerOp::Flatten;
-  flatten.inputs = {1};
-  net.layers.push_back(flatten);
-  vpr::Layer normalize;
-  normalize.op = vpr::LayerOp::L2Normalize;
-  normalize.inputs = {2};
-  normalize.eps = 1e-12f;
-  net.layers.push_back(normalize);
+  vpr::Network net = layers::gray_48x72("tiny_thumbnail");
+  layers::append(net, layers::average_pool(12));
+  layers::append(net, layers::flatten());
+  layers::append(net, layers::l2_normalize());
   return net;
 }
 
