@@ -304,6 +304,7 @@ LoopCloser::Attempt LoopCloser::attempt_loop(KeyFrame* kf, KeyFrame* candidate, 
   event.bow_matches = match.bow_matches;
   event.ransac_inliers = match.ransac_inliers;
   event.inliers = match.inliers;
+  event.confirmations = match.confirmations;
   event.accepted = match.accepted;
   {
     std::lock_guard<std::mutex> map_lock(map_.mutex());

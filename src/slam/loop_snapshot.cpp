@@ -4,7 +4,7 @@
 
 namespace orbgpu::slam::detail {
 
-LoopSnapshot::LoopSnapshot(const Map& map, const KeyFrame& current, KeyFrame& candidate)
+LoopSnapshot::LoopSnapshot(const Map& map, const KeyFrame& current, KeyFrame& candidate, int confirming_neighbours)
     : epoch_(map.epoch()), candidate_(&candidate) {
   copy_keyframe(current).feature_vector = current.feature_vector;
   KeyFrame& loop = copy_keyframe(candidate);
@@ -19,6 +19,11 @@ LoopSnapshot::LoopSnapshot(const Map& map, const KeyFrame& current, KeyFrame& ca
   }
   const std::vector<KeyFrame*> group = verification_group(candidate);
   for (std::size_t k = 1; k < group.size(); ++k) copy_keyframe(*group[k]);
+  for (const KeyFrame* kf : detail::confirming_neighbours(current, confirming_neighbours)) {
+    Frame frame(kf->frame_id, kf->timestamp_ns, kf->ctx, kf->features);
+    frame.T_cw = kf->T_cw;
+    neighbours_.emplace_back(kf->id, frame);
+  }
 }
 
 KeyFrame& LoopSnapshot::copy_keyframe(const KeyFrame& kf) {
@@ -48,7 +53,9 @@ MapPoint* LoopSnapshot::copy_point(MapPoint* point) {
 LoopMatch LoopSnapshot::verify(const LoopVerificationParams& params) {
   std::vector<KeyFrame*> group;
   for (std::size_t k = 1; k < keyframes_.size(); ++k) group.push_back(&keyframes_[k]);
-  LoopMatch match = verify_loop(keyframes_[0], keyframes_[1], group, params);
+  std::vector<const KeyFrame*> neighbours;
+  for (const KeyFrame& kf : neighbours_) neighbours.push_back(&kf);
+  LoopMatch match = verify_loop(keyframes_[0], keyframes_[1], group, neighbours, params);
   match.loop = candidate_;
   for (MapPoint*& p : match.matches)
     if (p) p = original_of_.at(p);

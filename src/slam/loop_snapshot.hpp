@@ -1,7 +1,8 @@
 #pragma once
 // A private copy of what verifying one loop candidate reads: the current keyframe, the candidate
 // and the candidate's covisible keyframes (poses, keypoint-to-point links, bags of words) and the
-// map points they see (positions, descriptors, distance ranges, observations among the copied
+// map points they see, and the current keyframe's best covisible keyframes that confirm the loop
+// (poses and features only) (positions, descriptors, distance ranges, observations among the copied
 // candidate). Taken under the map's mutex (a copy of pointers and numbers; descriptors are
 // shared, as the map replaces a point's descriptor, never writes into it); the verification (matching, Horn in
 // RANSAC, pose optimization) then runs on it without the mutex, so tracking does not wait for it.
@@ -19,7 +20,8 @@ class LoopSnapshot {
  public:
   // Call with the map's mutex held. `candidate` must not be culled before the result is applied
   // (pin it).
-  LoopSnapshot(const Map& map, const KeyFrame& current, KeyFrame& candidate);
+  LoopSnapshot(const Map& map, const KeyFrame& current, KeyFrame& candidate,
+               int confirming_neighbours = LoopVerificationParams{}.confirming_neighbours);
   LoopSnapshot(const LoopSnapshot&) = delete;
   LoopSnapshot& operator=(const LoopSnapshot&) = delete;
 
@@ -38,6 +40,7 @@ class LoopSnapshot {
   // Deques: the copies keep their addresses as more are added.
   std::deque<KeyFrame> keyframes_;  // [0] current, [1] candidate, then its group
   std::deque<MapPoint> points_;
+  std::deque<KeyFrame> neighbours_;  // without points
   // Only looked up, never iterated: the copies' order is the keyframes' keypoint order.
   std::unordered_map<const MapPoint*, MapPoint*> copy_of_;      // the map's point -> its copy
   std::unordered_map<const MapPoint*, MapPoint*> original_of_;  // a copy -> the map's point

@@ -50,12 +50,37 @@ std::vector<KeyFrame*> verification_group(KeyFrame& candidate) {
   return group;
 }
 
+std::vector<const KeyFrame*> confirming_neighbours(const KeyFrame& current, int n) {
+  std::vector<const KeyFrame*> out;
+  for (const KeyFrame* kf : current.best_covisibles(n))
+    if (!kf->bad) out.push_back(kf);
+  return out;
+}
+
 LoopMatch verify_loop(const KeyFrame& current, KeyFrame& candidate, const LoopVerificationParams& params) {
-  return verify_loop(current, candidate, verification_group(candidate), params);
+  return verify_loop(current, candidate, verification_group(candidate),
+                     confirming_neighbours(current, params.confirming_neighbours), params);
+}
+
+int confirm_loop(const KeyFrame& current, const Rigid3& corrected_T_cw, const std::vector<KeyFrame*>& group,
+                 const std::vector<const KeyFrame*>& neighbours, const LoopVerificationParams& params) {
+  int confirmed = 0;
+  for (const KeyFrame* kf : neighbours) {
+    if (confirmed >= params.min_confirmations) break;
+    Frame frame(kf->frame_id, kf->timestamp_ns, kf->ctx, kf->features);
+    frame.T_cw = kf->T_cw * current.T_cw.inverse() * corrected_T_cw;
+    int matched = 0;
+    for (const KeyFrame* loop_kf : group)
+      matched += search_by_projection(frame, *loop_kf, matched_points(frame), params.projection_window,
+                                      params.projection_max_distance);
+    if (matched < params.min_confirming_inliers) continue;
+    if (optimize_pose(frame) >= params.min_confirming_inliers) ++confirmed;
+  }
+  return confirmed;
 }
 
 LoopMatch verify_loop(const KeyFrame& current, KeyFrame& candidate, const std::vector<KeyFrame*>& group,
-                      const LoopVerificationParams& params) {
+                      const std::vector<const KeyFrame*>& neighbours, const LoopVerificationParams& params) {
   LoopMatch match;
   match.loop = &candidate;
   // The current keyframe as a frame, to reuse the relocalizer's matching and pose optimization.
@@ -121,7 +146,9 @@ LoopMatch verify_loop(const KeyFrame& current, KeyFrame& candidate, const std::v
   drop_outliers(frame);
   match.T_cw = frame.T_cw;
   match.matches = frame.points;
-  match.accepted = match.inliers >= params.min_inliers;
+  if (match.inliers < params.min_inliers) return match;
+  match.confirmations = confirm_loop(current, match.T_cw, group, neighbours, params);
+  match.accepted = match.confirmations >= params.min_confirmations;
   return match;
 }
 

@@ -19,6 +19,14 @@ struct LoopVerificationParams {
   double projection_window = 10;  // pixels x scale: guided matching of the candidate's group
   int projection_max_distance = 50;
   int min_inliers = 40;           // ORB-SLAM accepts with >= 40 matches after projection
+  // ORB-SLAM3's verification of the common region in the current keyframe's covisible keyframes:
+  // the loop is accepted once this many of the `confirming_neighbours` best covisible keyframes,
+  // placed by the loop's pose, match the candidate group's points by projection with at least
+  // `min_confirming_inliers` inliers of their pose optimized on them (with the current keyframe:
+  // three coincidences). 0 confirmations: ORB-SLAM2's rule, the current keyframe alone.
+  int min_confirmations = 2;
+  int confirming_neighbours = 10;
+  int min_confirming_inliers = 30;
   std::uint64_t seed = 0;
 };
 
@@ -30,16 +38,27 @@ struct LoopMatch {
   // Per keypoint of the current keyframe: the map point of the loop side it matched (or null).
   std::vector<MapPoint*> matches;
   int bow_matches = 0, ransac_inliers = 0, inliers = 0;
+  int confirmations = 0;  // covisible keyframes of the current one that confirmed the loop's pose
 };
 
 // Verifies `candidate` as a loop of `current`. `current` must have its bag of words.
 LoopMatch verify_loop(const KeyFrame& current, KeyFrame& candidate, const LoopVerificationParams& params = {});
-// The same with the keyframes whose points the guided matching projects given: `group` is the
-// candidate and its covisible keyframes that are not culled, in covisibility order.
+// The same with the keyframes given: `group` is the candidate and its covisible keyframes that are
+// not culled, in covisibility order (their points are matched by projection); `neighbours` the
+// current keyframe's best covisible keyframes that are not culled, best first (those that confirm
+// the loop).
 LoopMatch verify_loop(const KeyFrame& current, KeyFrame& candidate, const std::vector<KeyFrame*>& group,
-                      const LoopVerificationParams& params = {});
+                      const std::vector<const KeyFrame*>& neighbours, const LoopVerificationParams& params = {});
 // The candidate and its covisible keyframes that are not culled, in covisibility order.
 std::vector<KeyFrame*> verification_group(KeyFrame& candidate);
+// The current keyframe's `n` best covisible keyframes that are not culled, best first.
+std::vector<const KeyFrame*> confirming_neighbours(const KeyFrame& current, int n);
+// How many of `neighbours`, each placed where the loop's pose of `current` (corrected_T_cw) puts
+// it (its pose relative to `current` kept), match at least params.min_confirming_inliers of the
+// group's points by projection after their pose is optimized on them; stops at
+// params.min_confirmations.
+int confirm_loop(const KeyFrame& current, const Rigid3& corrected_T_cw, const std::vector<KeyFrame*>& group,
+                 const std::vector<const KeyFrame*>& neighbours, const LoopVerificationParams& params);
 
 // The distance the camera travelled from keyframe `from` to keyframe `to` (ids, from < to): the
 // sum of the centre steps between the map's active keyframes in id order.

@@ -33,7 +33,7 @@ struct LoopScene {
   std::unique_ptr<Relocalizer> database;
 };
 
-// Keyframes 0-2 (old, true poses) and 3-4 (current, drifted). With `scrambled` the current
+// Keyframes 0-2 (old, true poses) and 3-5 (current, drifted). With `scrambled` the current
 // keyframes see the old descriptors at other points' places: bag-of-words matches without a
 // consistent geometry, as a look-alike place gives.
 void build(LoopScene& s, unsigned seed, bool scrambled) {
@@ -58,7 +58,8 @@ void build(LoopScene& s, unsigned seed, bool scrambled) {
     const Rigid3 T{so3_exp({0, 0.02 * k, 0}), {-0.2 * k, 0, 0}};
     add_keyframe(T, T, s.obs, s.old_points, Rigid3{}, s.old_kfs);
   }
-  for (int k = 0; k < 2; ++k) {
+  // Three: the current keyframe and the two covisible ones that confirm a loop.
+  for (int k = 0; k < 3; ++k) {
     const Rigid3 T{so3_exp({0.01, 0.05 + 0.02 * k, -0.02}), {-0.3 - 0.15 * k, 0.05, 0.1}};
     s.current_true.push_back(T);
     add_keyframe(T, T * kDrift.inverse(), seen_now, s.current_points, kDrift, s.current_kfs);
@@ -75,6 +76,52 @@ void build(LoopScene& s, unsigned seed, bool scrambled) {
 }
 
 double centre_error(const Rigid3& a, const Rigid3& b) { return (a.centre() - b.centre()).norm(); }
+
+// The look-alike of the room-medium-2 run (issue 22): the old keyframes 0-2 see scene A; the
+// current keyframe 3 sees a copy of A (A's descriptors, the positions moved by kLookAlike, as a
+// repeated texture elsewhere gives) beside its own scene B, and its covisible keyframes 4-5 see
+// only B (no drift: the current group's poses are right). From the current keyframe alone the
+// copy is a consistent revisit whose pose is off by the copy's displacement; the covisible
+// keyframes, placed by that pose, find nothing of A.
+const Rigid3 kLookAlike{so3_exp({0.0, 0.3, 0.0}), {1.1, 0.0, 0.2}};
+
+void build_look_alike(LoopScene& s, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> octave(0, 2);
+  for (const auto& x : testing::random_scene(500, rng, s.ctx->camera))
+    s.obs.push_back({x, testing::random_descriptor(rng), octave(rng), 0});
+  for (int k = 0; k < 3; ++k) {
+    const Rigid3 T{so3_exp({0, 0.02 * k, 0}), {-0.2 * k, 0, 0}};
+    s.old_kfs.push_back(testing::add_observed_keyframe(s.map, s.ctx, rng, T, T, s.obs, s.old_points, Rigid3{}));
+  }
+  // The current camera sees the copy kLookAlike * A as the first old keyframe sees A.
+  const Rigid3 T_current = s.old_kfs[0]->T_cw * kLookAlike.inverse();
+  std::vector<testing::ObservedPoint> own;
+  for (const auto& x : testing::random_scene(300, rng, s.ctx->camera))
+    own.push_back({T_current.inverse() * x, testing::random_descriptor(rng), octave(rng), 0});
+  std::vector<testing::ObservedPoint> seen_now = own;
+  for (const auto& o : s.obs)
+    seen_now.push_back({kLookAlike * o.position, testing::flip_bits(o.descriptor, 4, rng), o.octave, 0});
+  for (int k = 0; k < 3; ++k) {
+    const Rigid3 T = Rigid3{so3_exp({0, 0.03 * k, 0}), {0.1 * k, 0, 0}} * T_current;
+    s.current_true.push_back(T);
+    // Keyframe 3's first 300 points are B, shared with 4 and 5.
+    std::vector<MapPoint*>& points = s.current_points;
+    s.current_kfs.push_back(testing::add_observed_keyframe(s.map, s.ctx, rng, T, T, k == 0 ? seen_now : own, points,
+                                                           Rigid3{}));
+  }
+  testing::register_scene(s.map, *s.ctx);
+  std::vector<cv::Mat> images;
+  for (const auto& o : s.obs) images.push_back(o.descriptor);
+  for (const auto& o : own) images.push_back(o.descriptor);
+  place::TrainingParams params;
+  params.branching = 10;
+  params.depth = 3;
+  s.vocabulary = std::make_shared<const place::Vocabulary>(place::Vocabulary::train(images, params));
+  s.database = std::make_unique<Relocalizer>(s.map, s.vocabulary);
+  for (const auto& kf : s.map.all_keyframes()) s.database->add(*kf);
+}
+
 
 TEST(LoopVerification, FindsTheRelativePoseOfARevisit) {
   LoopScene s;
@@ -99,6 +146,46 @@ TEST(LoopVerification, RejectsMatchingWordsWithoutAConsistentGeometry) {
   EXPECT_LT(match.inliers, 40);
 }
 
+TEST(LoopVerification, ConfirmsARevisitInTheCurrentKeyframesCovisibleKeyframes) {
+  LoopScene s;
+  build(s, 13, false);
+  KeyFrame& current = *s.current_kfs[0];
+  ASSERT_EQ(detail::confirming_neighbours(current, 10).size(), 2u);
+  const detail::LoopMatch match = detail::verify_loop(current, *s.old_kfs[0]);
+  EXPECT_TRUE(match.accepted);
+  EXPECT_EQ(match.confirmations, 2);
+  // Placed by a wrong pose, the covisible keyframes confirm nothing.
+  const Rigid3 wrong = kLookAlike.inverse() * match.T_cw;
+  EXPECT_EQ(detail::confirm_loop(current, wrong, detail::verification_group(*s.old_kfs[0]),
+                                 detail::confirming_neighbours(current, 10), {}),
+            0);
+}
+
+// Issue 22: ORB-SLAM2's rule (the current keyframe alone, >= 40 inliers) accepts the look-alike
+// with a pose 1.1 m off; ORB-SLAM3's (two covisible keyframes confirming as well) refuses it.
+TEST(LoopVerification, RefusesALookAlikeThatOnlyTheCurrentKeyframeSees) {
+  LoopScene s;
+  build_look_alike(s, 14);
+  KeyFrame& current = *s.current_kfs[0];
+  ASSERT_EQ(current.weight(s.old_kfs[0]), 0);
+  ASSERT_EQ(detail::confirming_neighbours(current, 10).size(), 2u);
+  detail::LoopVerificationParams current_alone;
+  current_alone.min_confirmations = 0;
+  const detail::LoopMatch old_rule = detail::verify_loop(current, *s.old_kfs[0], current_alone);
+  EXPECT_TRUE(old_rule.accepted) << old_rule.bow_matches << " bow, " << old_rule.ransac_inliers << " ransac, "
+                                 << old_rule.inliers;
+  EXPECT_GE(old_rule.inliers, 40);
+  EXPECT_GT(centre_error(old_rule.T_cw, s.current_true[0]), 0.5) << "the look-alike's pose is wrong";
+
+  const detail::LoopMatch match = detail::verify_loop(current, *s.old_kfs[0]);
+  EXPECT_FALSE(match.accepted);
+  EXPECT_EQ(match.inliers, old_rule.inliers);
+  EXPECT_EQ(match.confirmations, 0);
+  // The snapshot the threaded closer verifies on refuses it as well.
+  detail::LoopSnapshot snapshot(s.map, current, *s.old_kfs[0]);
+  EXPECT_FALSE(snapshot.verify().accepted);
+}
+
 TEST(LoopCorrection, MovesTheCurrentGroupOntoTheLoopAndFusesItsPoints) {
   LoopScene s;
   build(s, 7, false);
@@ -111,7 +198,7 @@ TEST(LoopCorrection, MovesTheCurrentGroupOntoTheLoopAndFusesItsPoints) {
   EXPECT_EQ(s.map.epoch(), epoch + 1);
   EXPECT_LT(centre_error(current.T_cw, s.current_true[0]), 0.02);
   EXPECT_LT(centre_error(other.T_cw, s.current_true[1]), 0.03);  // covisible: moved with it
-  EXPECT_EQ(c.graph.corrected.size(), 2u);
+  EXPECT_EQ(c.graph.corrected.size(), 3u);
   EXPECT_EQ(c.graph.non_corrected.at(&current).t, (s.current_true[0] * kDrift.inverse()).t);
   EXPECT_TRUE(current.loop_edges.count(s.old_kfs[0]));
   EXPECT_TRUE(s.old_kfs[0]->loop_edges.count(&current));
@@ -179,6 +266,7 @@ void expect_same_verification(const detail::LoopMatch& a, const detail::LoopMatc
   EXPECT_EQ(a.bow_matches, b.bow_matches);
   EXPECT_EQ(a.ransac_inliers, b.ransac_inliers);
   EXPECT_EQ(a.inliers, b.inliers);
+  EXPECT_EQ(a.confirmations, b.confirmations);
   EXPECT_EQ(a.T_cw.R, b.T_cw.R);  // bit for bit: the same arithmetic on the same numbers
   EXPECT_EQ(a.T_cw.t, b.T_cw.t);
   EXPECT_EQ(a.matches, b.matches);  // the map's own points

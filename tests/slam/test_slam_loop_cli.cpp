@@ -96,6 +96,7 @@ TEST_F(SlamLoopCli, ClosesTheLoopAtATrueRevisitAndLowersTheAte) {
     if (!loop["accepted"].get<bool>()) continue;
     ++listed;
     EXPECT_GE(loop["inliers"].get<int>(), 40);
+    EXPECT_GE(loop["confirmations"].get<int>(), 2) << "confirmed in two covisible keyframes";
     EXPECT_LT(loop["loop_keyframe"].get<int>(), loop["keyframe"].get<int>());
     // Precision: the frame that closed it revisits an earlier place.
     const std::int64_t t = s["frames"][loop["frame"].get<std::size_t>()]["timestamp"].get<std::int64_t>();
@@ -104,6 +105,9 @@ TEST_F(SlamLoopCli, ClosesTheLoopAtATrueRevisitAndLowersTheAte) {
     EXPECT_TRUE(revisiting) << "a loop closed at frame " << loop["frame"] << " which revisits nothing";
   }
   EXPECT_EQ(listed, accepted);
+  // Sequential, nothing moves the map while a verification or an essential graph is solved.
+  EXPECT_EQ(s["summary"]["verifications_redone"].get<int>(), 0);
+  EXPECT_EQ(s["summary"]["essential_graphs_redone"].get<int>(), 0);
 
   const nlohmann::json n = stats("nolc");
   EXPECT_FALSE(n["summary"]["loop_closing"].get<bool>());

@@ -78,7 +78,7 @@ void write_stats_json(const std::filesystem::path& file, const SlamOptions& opti
   for (const slam::LoopEvent& e : summary.loops.events)
     loops.push_back({{"frame", e.frame}, {"keyframe", e.keyframe}, {"loop_keyframe", e.loop_keyframe},
                      {"bow_matches", e.bow_matches}, {"ransac_inliers", e.ransac_inliers}, {"inliers", e.inliers},
-                     {"jump_m", e.jump_m}, {"implausible", e.implausible}, {"accepted", e.accepted}, {"ms", e.ms},
+                     {"confirmations", e.confirmations}, {"jump_m", e.jump_m}, {"implausible", e.implausible}, {"accepted", e.accepted}, {"ms", e.ms},
                      {"snapshot_ms", e.snapshot_ms}, {"correction_ms", e.correction_ms}, {"fuse_ms", e.fuse_ms},
                      {"move_ms", e.move_ms}, {"merge_ms", e.merge_ms}, {"connections_ms", e.connections_ms},
                      {"essential_graph_ms", e.essential_graph_ms},
@@ -143,6 +143,8 @@ void write_stats_json(const std::filesystem::path& file, const SlamOptions& opti
   s["loop_candidates"] = summary.loops.candidates;
   s["loops_detected"] = summary.loops.detected;
   s["loops_accepted"] = summary.loops.accepted;
+  s["verifications_redone"] = summary.loops.verifications_redone;
+  s["essential_graphs_redone"] = summary.loops.essential_graphs_redone;
   s["wall_s"] = summary.wall_s;
   s["mean_fps"] = summary.wall_s > 0 ? static_cast<double>(summary.frames.size()) / summary.wall_s : 0.0;
   s["mean_features_ms"] = summary.mean_features_ms;

@@ -55,6 +55,9 @@ struct LoopEvent {
   int bow_matches = 0;              // matches by vocabulary node
   int ransac_inliers = 0;           // of Horn's SE(3) in RANSAC on them
   int inliers = 0;                  // after guided matching (0 when an earlier step failed)
+  // Covisible keyframes of the current one that matched the candidate group where the loop's
+  // pose puts them (ORB-SLAM3's verification of the common region; 0 below 40 inliers).
+  int confirmations = 0;
   bool accepted = false;
   // How far the loop would move the current camera centre, and whether that was more than
   // travelled distance allows (rejected: a look-alike place, not a revisit).
