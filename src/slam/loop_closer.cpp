@@ -85,6 +85,7 @@ void LoopCloser::flush() {
 
 void LoopCloser::reset() {
   std::lock_guard<std::mutex> lock(mutex_);
+  pending_ = {};  // the reset map's keyframes are gone
   queue_.clear();
   consistency_.reset();
   any_loop_ = false;
@@ -208,7 +209,33 @@ std::vector<place::KeyframeId> LoopCloser::relocalization_candidates(const Frame
   return out;
 }
 
+void LoopCloser::drop_pending() {  // under the map's lock
+  if (!pending_.keyframe) return;
+  pending_.keyframe->unpin();
+  pending_.candidate->unpin();
+  pending_ = {};
+}
+
+bool LoopCloser::retry_pending() {
+  if (!pending_.keyframe) return false;
+  {
+    std::lock_guard<std::mutex> map_lock(map_.mutex());
+    if (pending_.keyframe->bad || pending_.candidate->bad) {
+      drop_pending();
+      return false;
+    }
+  }
+  ++pending_.retries;
+  bool unconfirmed = false;
+  const bool closed = verify_and_close(pending_.keyframe, pending_.candidate, pending_.retries, unconfirmed);
+  std::lock_guard<std::mutex> map_lock(map_.mutex());
+  if (closed || !unconfirmed || pending_.retries >= kMaxRetries) drop_pending();
+  return closed;
+}
+
 void LoopCloser::process(KeyFrame* kf) {
+  // A loop waiting for confirmations first: this keyframe (mapped now) may be one of them.
+  if (retry_pending()) return;
   std::vector<float> descriptor;
   double descriptor_ms = 0.0;
   if (descriptor_) {  // before the map's lock: tracking and local mapping go on meanwhile
@@ -221,6 +248,7 @@ void LoopCloser::process(KeyFrame* kf) {
     std::lock_guard<std::mutex> map_lock(map_.mutex());
     if (map_.map_count() != map_count_) {  // a new map: the old one's loops are gone
       map_count_ = map_.map_count();
+      drop_pending();
       consistency_.reset();
       any_loop_ = false;
       restart_retriever();
@@ -263,15 +291,22 @@ void LoopCloser::process(KeyFrame* kf) {
   }
   bool closed = false;
   for (KeyFrame* candidate : consistent) {
-    if (!closed) closed = verify_and_close(kf, candidate);
+    bool unconfirmed = false;
+    if (!closed) closed = verify_and_close(kf, candidate, 0, unconfirmed);
     std::lock_guard<std::mutex> map_lock(map_.mutex());
-    candidate->unpin();
+    if (unconfirmed && !closed && !pending_.keyframe) {
+      kf->pin();  // the first such candidate waits for the next keyframes, pinned
+      pending_ = {kf, candidate, 0};
+    } else {
+      candidate->unpin();
+    }
   }
 }
 
-bool LoopCloser::verify_and_close(KeyFrame* kf, KeyFrame* candidate) {
+bool LoopCloser::verify_and_close(KeyFrame* kf, KeyFrame* candidate, int retry, bool& unconfirmed) {
   const auto t0 = std::chrono::steady_clock::now();
   LoopEvent event;
+  event.retry = retry;
   for (int attempt = 1;; ++attempt) {
     if (attempt_loop(kf, candidate, event) == Attempt::Done) break;
     if (attempt == kMaxAttempts) {
@@ -282,6 +317,9 @@ bool LoopCloser::verify_and_close(KeyFrame* kf, KeyFrame* candidate) {
     ++stats_.verifications_redone;
   }
   event.ms = ms_since(t0);
+  unconfirmed = !event.accepted && !event.implausible && !event.tilted &&
+                event.inliers >= detail::LoopVerificationParams{}.min_inliers &&
+                event.confirmations < detail::LoopVerificationParams{}.min_confirmations;
   std::lock_guard<std::mutex> lock(mutex_);
   stats_.events.push_back(event);
   stats_.accepted += event.accepted ? 1 : 0;
@@ -313,6 +351,11 @@ LoopCloser::Attempt LoopCloser::attempt_loop(KeyFrame* kf, KeyFrame* candidate, 
     if (match.accepted && !detail::plausible_correction(map_, *kf, *candidate, match.T_cw)) {
       event.accepted = false;
       event.implausible = true;
+    }
+    if (match.inliers > 0) event.tilt_rad = detail::correction_tilt(kf->T_cw, match.T_cw);
+    if (match.accepted && inertial_ && tracker_.imu_initialized() && event.tilt_rad > detail::kMaxLoopTiltRad) {
+      event.accepted = false;
+      event.tilted = true;
     }
   }
   if (!event.accepted) return Attempt::Done;

@@ -1,11 +1,14 @@
 #include "loop_verification.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "orbgpu/place/rigid_alignment.hpp"
 #include "orbgpu/slam/map_point.hpp"
 #include "orbgpu/slam/orb_matcher.hpp"
 #include "orbgpu/slam/pose_optimizer.hpp"
+#include "orbgpu/slam/so3.hpp"
 
 namespace orbgpu::slam::detail {
 
@@ -167,6 +170,13 @@ bool plausible_correction(const Map& map, const KeyFrame& current, const KeyFram
                           const CorrectionGate& gate) {
   const double jump = (corrected_T_cw.centre() - current.T_cw.centre()).norm();
   return jump <= gate.base_m + gate.fraction * travelled_distance(map, loop.id, current.id);
+}
+
+double correction_tilt(const Rigid3& current_T_cw, const Rigid3& corrected_T_cw) {
+  // Old world -> corrected world: a point keeps its place in the current camera.
+  const Eigen::Matrix3d R = corrected_T_cw.R.transpose() * current_T_cw.R;
+  const Eigen::Vector3d phi = so3_log(R);
+  return std::max(std::abs(phi.x()), std::abs(phi.y()));
 }
 
 }  // namespace orbgpu::slam::detail

@@ -1,7 +1,8 @@
 #pragma once
 // Geometric verification of a loop candidate (ORB-SLAM's LoopClosing::ComputeSim3 with the scale
 // fixed, as for stereo): matches by vocabulary node, Horn's SE(3) in RANSAC on the matched points,
-// then the candidate's covisible group's points matched by projection and the pose refined.
+// then the candidate's covisible group's points matched by projection and the pose refined, and
+// the pose confirmed in the current keyframe's covisible keyframes (ORB-SLAM3's common region).
 // Private to src/slam; use under the map's mutex (or on a LoopSnapshot's copies).
 #include <cstdint>
 #include <vector>
@@ -22,11 +23,13 @@ struct LoopVerificationParams {
   // ORB-SLAM3's verification of the common region in the current keyframe's covisible keyframes:
   // the loop is accepted once this many of the `confirming_neighbours` best covisible keyframes,
   // placed by the loop's pose, match the candidate group's points by projection with at least
-  // `min_confirming_inliers` inliers of their pose optimized on them (with the current keyframe:
-  // three coincidences). 0 confirmations: ORB-SLAM2's rule, the current keyframe alone.
-  int min_confirmations = 2;
+  // `min_confirming_inliers` inliers of their pose optimized on them. 0 confirmations: ORB-SLAM2's
+  // rule, the current keyframe alone. Measured (issue 22): a false loop's neighbours kept at most
+  // 30 inliers, true loops' 118-411; a keyframe at the start of a revisit may have one neighbour
+  // that sees the loop's area.
+  int min_confirmations = 1;
   int confirming_neighbours = 10;
-  int min_confirming_inliers = 30;
+  int min_confirming_inliers = 50;
   std::uint64_t seed = 0;
 };
 
@@ -65,14 +68,23 @@ int confirm_loop(const KeyFrame& current, const Rigid3& corrected_T_cw, const st
 double travelled_distance(const Map& map, std::uint64_t from, std::uint64_t to);
 
 // A plausibility gate orbgpu adds to ORB-SLAM's verification: a loop may move the current camera
-// centre by at most base_m + fraction x the distance travelled since the loop keyframe (stereo
-// drift is a few percent of it). A look-alike place (repeated textures) passes every geometric
-// check but asks for a jump of its pattern's period.
+// centre by at most base_m + fraction x the distance travelled since the loop keyframe. A
+// look-alike place (repeated textures) can pass every geometric check but asks for a jump of its
+// pattern's period. In a room-sized scene the fraction bounds little (a drone flew 40 m between
+// the keyframes of issue 22's false loop: 4.2 m allowed); the covisible keyframes' confirmation
+// refuses such loops, this stays as the last guard.
 struct CorrectionGate {
   double base_m = 0.2;
   double fraction = 0.1;
 };
+
 bool plausible_correction(const Map& map, const KeyFrame& current, const KeyFrame& loop, const Rigid3& corrected_T_cw,
                           const CorrectionGate& gate = {});
+
+// ORB-SLAM3's check for a gravity-aligned (inertial) map: the world's correction a loop asks for
+// (the current camera's pose now -> corrected_T_cw) must be almost a pure yaw. Its rotation's
+// tilt: the larger of its log's x and y components (roll and pitch about the world's axes), rad.
+double correction_tilt(const Rigid3& current_T_cw, const Rigid3& corrected_T_cw);
+constexpr double kMaxLoopTiltRad = 0.008;  // ORB-SLAM3's bound on both components
 
 }  // namespace orbgpu::slam::detail

@@ -58,7 +58,7 @@ void build(LoopScene& s, unsigned seed, bool scrambled) {
     const Rigid3 T{so3_exp({0, 0.02 * k, 0}), {-0.2 * k, 0, 0}};
     add_keyframe(T, T, s.obs, s.old_points, Rigid3{}, s.old_kfs);
   }
-  // Three: the current keyframe and the two covisible ones that confirm a loop.
+  // Three: the current keyframe and two covisible ones that may confirm a loop.
   for (int k = 0; k < 3; ++k) {
     const Rigid3 T{so3_exp({0.01, 0.05 + 0.02 * k, -0.02}), {-0.3 - 0.15 * k, 0.05, 0.1}};
     s.current_true.push_back(T);
@@ -153,7 +153,10 @@ TEST(LoopVerification, ConfirmsARevisitInTheCurrentKeyframesCovisibleKeyframes) 
   ASSERT_EQ(detail::confirming_neighbours(current, 10).size(), 2u);
   const detail::LoopMatch match = detail::verify_loop(current, *s.old_kfs[0]);
   EXPECT_TRUE(match.accepted);
-  EXPECT_EQ(match.confirmations, 2);
+  EXPECT_EQ(match.confirmations, 1);  // counted up to the one needed
+  detail::LoopVerificationParams both;
+  both.min_confirmations = 2;
+  EXPECT_EQ(detail::verify_loop(current, *s.old_kfs[0], both).confirmations, 2);
   // Placed by a wrong pose, the covisible keyframes confirm nothing.
   const Rigid3 wrong = kLookAlike.inverse() * match.T_cw;
   EXPECT_EQ(detail::confirm_loop(current, wrong, detail::verification_group(*s.old_kfs[0]),
@@ -162,7 +165,7 @@ TEST(LoopVerification, ConfirmsARevisitInTheCurrentKeyframesCovisibleKeyframes) 
 }
 
 // Issue 22: ORB-SLAM2's rule (the current keyframe alone, >= 40 inliers) accepts the look-alike
-// with a pose 1.1 m off; ORB-SLAM3's (two covisible keyframes confirming as well) refuses it.
+// with a pose 1.1 m off; ORB-SLAM3's (covisible keyframes confirming as well) refuses it.
 TEST(LoopVerification, RefusesALookAlikeThatOnlyTheCurrentKeyframeSees) {
   LoopScene s;
   build_look_alike(s, 14);
@@ -181,6 +184,9 @@ TEST(LoopVerification, RefusesALookAlikeThatOnlyTheCurrentKeyframeSees) {
   EXPECT_FALSE(match.accepted);
   EXPECT_EQ(match.inliers, old_rule.inliers);
   EXPECT_EQ(match.confirmations, 0);
+  detail::LoopVerificationParams both;
+  both.min_confirmations = 2;
+  EXPECT_EQ(detail::verify_loop(current, *s.old_kfs[0], both).confirmations, 0);
   // The snapshot the threaded closer verifies on refuses it as well.
   detail::LoopSnapshot snapshot(s.map, current, *s.old_kfs[0]);
   EXPECT_FALSE(snapshot.verify().accepted);
@@ -258,6 +264,19 @@ TEST(LoopVerification, RejectsACorrectionLargerThanTheTravelledDistanceAllows) {
   EXPECT_FALSE(detail::plausible_correction(s.map, current, *s.old_kfs[0], match.T_cw, {jump - 1e-6, 0.0}));
   EXPECT_TRUE(detail::plausible_correction(s.map, current, *s.old_kfs[0], match.T_cw, {0.0, (jump + 1e-6) / travelled}));
   EXPECT_FALSE(detail::plausible_correction(s.map, current, *s.old_kfs[0], match.T_cw, {0.0, (jump - 1e-6) / travelled}));
+}
+
+TEST(LoopVerification, MeasuresTheTiltOfTheWorldsCorrection) {
+  const Rigid3 current{so3_exp({0.3, -0.2, 0.9}), {1.0, 2.0, 0.5}};
+  // The world turned about gravity (z) and shifted: no tilt, whatever the camera's own attitude.
+  const Rigid3 yaw{so3_exp({0, 0, 0.7}), {0.4, -0.3, 0.1}};
+  EXPECT_LT(detail::correction_tilt(current, current * yaw.inverse()), 1e-12);
+  const Rigid3 rolled{so3_exp({0.01, 0, 0.7}), {0.4, -0.3, 0.1}};
+  const double tilt = detail::correction_tilt(current, current * rolled.inverse());
+  EXPECT_GT(tilt, detail::kMaxLoopTiltRad);
+  EXPECT_LT(tilt, 0.011);
+  const Rigid3 pitched{so3_exp({0, -0.005, 0}), {0, 0, 0}};
+  EXPECT_NEAR(detail::correction_tilt(current, current * pitched.inverse()), 0.005, 1e-9);
 }
 
 void expect_same_verification(const detail::LoopMatch& a, const detail::LoopMatch& b) {

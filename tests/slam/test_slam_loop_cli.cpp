@@ -96,7 +96,7 @@ TEST_F(SlamLoopCli, ClosesTheLoopAtATrueRevisitAndLowersTheAte) {
     if (!loop["accepted"].get<bool>()) continue;
     ++listed;
     EXPECT_GE(loop["inliers"].get<int>(), 40);
-    EXPECT_GE(loop["confirmations"].get<int>(), 2) << "confirmed in two covisible keyframes";
+    EXPECT_GE(loop["confirmations"].get<int>(), 1) << "confirmed in a covisible keyframe";
     EXPECT_LT(loop["loop_keyframe"].get<int>(), loop["keyframe"].get<int>());
     // Precision: the frame that closed it revisits an earlier place.
     const std::int64_t t = s["frames"][loop["frame"].get<std::size_t>()]["timestamp"].get<std::int64_t>();

@@ -78,7 +78,8 @@ void write_stats_json(const std::filesystem::path& file, const SlamOptions& opti
   for (const slam::LoopEvent& e : summary.loops.events)
     loops.push_back({{"frame", e.frame}, {"keyframe", e.keyframe}, {"loop_keyframe", e.loop_keyframe},
                      {"bow_matches", e.bow_matches}, {"ransac_inliers", e.ransac_inliers}, {"inliers", e.inliers},
-                     {"confirmations", e.confirmations}, {"jump_m", e.jump_m}, {"implausible", e.implausible}, {"accepted", e.accepted}, {"ms", e.ms},
+                     {"confirmations", e.confirmations}, {"retry", e.retry}, {"jump_m", e.jump_m}, {"implausible", e.implausible},
+                     {"tilt_rad", e.tilt_rad}, {"tilted", e.tilted}, {"accepted", e.accepted}, {"ms", e.ms},
                      {"snapshot_ms", e.snapshot_ms}, {"correction_ms", e.correction_ms}, {"fuse_ms", e.fuse_ms},
                      {"move_ms", e.move_ms}, {"merge_ms", e.merge_ms}, {"connections_ms", e.connections_ms},
                      {"essential_graph_ms", e.essential_graph_ms},

@@ -3,7 +3,9 @@
 // local mapping is queried against the keyframe database for loop candidates (its covisible
 // keyframes excluded), a candidate is kept through the temporal consistency check, verified
 // geometrically (SE(3): bag-of-words matches, Horn in RANSAC, guided matching of the candidate's
-// covisible group, >= 40 inliers), and an accepted loop is corrected: local mapping stopped, the
+// covisible group, >= 40 inliers, confirmed in a covisible keyframe of the current one placed by
+// that pose; one lacking only the confirmation is verified again after the next two keyframes),
+// and an accepted loop is corrected: local mapping stopped, the
 // current group moved onto the loop and its duplicates fused, the loop edge added, the essential
 // graph optimized (solved on a copy without the map's mutex, applied under it with keyframes made
 // meanwhile moved with their parent), then a global bundle adjustment (aborted and restarted by a
@@ -58,11 +60,19 @@ struct LoopEvent {
   // Covisible keyframes of the current one that matched the candidate group where the loop's
   // pose puts them (ORB-SLAM3's verification of the common region; 0 below 40 inliers).
   int confirmations = 0;
+  // 0: verified when `keyframe` was queried; n: verified again at the n-th keyframe after it,
+  // since the first verification lacked only confirmations (its covisible keyframes now include
+  // the newer ones).
+  int retry = 0;
   bool accepted = false;
   // How far the loop would move the current camera centre, and whether that was more than
   // travelled distance allows (rejected: a look-alike place, not a revisit).
   double jump_m = 0;
   bool implausible = false;
+  // The tilt (rad) of the world's correction; stereo-inertial with the IMU initialized a loop
+  // tilting gravity by more than detail::kMaxLoopTiltRad is refused (ORB-SLAM3's check).
+  double tilt_rad = 0;
+  bool tilted = false;
   double ms = 0;                    // wall clock of the verification (and correction when accepted)
   // How long the map's mutex (which tracking needs) was held: to copy what the verification
   // reads (the verification itself runs on the copy), and, for an accepted loop, to move the
@@ -179,8 +189,14 @@ class LoopCloser {
   // The retriever's candidates for `kf` (under the map's lock); records the query.
   std::vector<place::KeyframeId> retriever_candidates(const KeyFrame& kf, std::vector<float> descriptor,
                                                       double descriptor_ms);
-  // Verifies a (pinned) candidate and closes the loop when accepted; records the event.
-  bool verify_and_close(KeyFrame* kf, KeyFrame* candidate);
+  // Verifies a (pinned) candidate and closes the loop when accepted; records the event. Sets
+  // `unconfirmed` when the loop passed all but the covisible keyframes' confirmation.
+  bool verify_and_close(KeyFrame* kf, KeyFrame* candidate, int retry, bool& unconfirmed);
+  // A loop that lacked only confirmations is verified again at the next kMaxRetries keyframes
+  // (pinned meanwhile), as ORB-SLAM3 goes on verifying a common region in new keyframes.
+  bool retry_pending();
+  void drop_pending();
+  static constexpr int kMaxRetries = 2;
   Attempt attempt_loop(KeyFrame* kf, KeyFrame* candidate, LoopEvent& event);
   Attempt close(KeyFrame* kf, KeyFrame* loop, std::vector<MapPoint*> matches, const Rigid3& T_cw, std::uint64_t epoch,
                 LoopEvent& event);
@@ -196,6 +212,12 @@ class LoopCloser {
   const LoopClosingParams params_;
   place::LoopConsistency consistency_;
   std::uint64_t last_loop_kf_ = 0;
+  struct PendingLoop {
+    KeyFrame* keyframe = nullptr;
+    KeyFrame* candidate = nullptr;
+    int retries = 0;
+  };
+  PendingLoop pending_;  // keyframe null: none
   bool any_loop_ = false;
   int map_count_ = 1;
   std::unique_ptr<vpr::GlobalDescriptor> descriptor_, frame_descriptor_;
