@@ -301,6 +301,10 @@ void LoopCloser::process(KeyFrame* kf) {
       candidate->unpin();
     }
   }
+  if (closed) {  // a loop waiting for this keyframe's confirmation is moot now
+    std::lock_guard<std::mutex> map_lock(map_.mutex());
+    drop_pending();
+  }
 }
 
 bool LoopCloser::verify_and_close(KeyFrame* kf, KeyFrame* candidate, int retry, bool& unconfirmed) {
