@@ -1,11 +1,14 @@
 #include "loop_verification.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "orbgpu/place/rigid_alignment.hpp"
 #include "orbgpu/slam/map_point.hpp"
 #include "orbgpu/slam/orb_matcher.hpp"
 #include "orbgpu/slam/pose_optimizer.hpp"
+#include "orbgpu/slam/so3.hpp"
 
 namespace orbgpu::slam::detail {
 
@@ -50,12 +53,37 @@ std::vector<KeyFrame*> verification_group(KeyFrame& candidate) {
   return group;
 }
 
+std::vector<const KeyFrame*> confirming_neighbours(const KeyFrame& current, int n) {
+  std::vector<const KeyFrame*> out;
+  for (const KeyFrame* kf : current.best_covisibles(n))
+    if (!kf->bad) out.push_back(kf);
+  return out;
+}
+
 LoopMatch verify_loop(const KeyFrame& current, KeyFrame& candidate, const LoopVerificationParams& params) {
-  return verify_loop(current, candidate, verification_group(candidate), params);
+  return verify_loop(current, candidate, verification_group(candidate),
+                     confirming_neighbours(current, params.confirming_neighbours), params);
+}
+
+int confirm_loop(const KeyFrame& current, const Rigid3& corrected_T_cw, const std::vector<KeyFrame*>& group,
+                 const std::vector<const KeyFrame*>& neighbours, const LoopVerificationParams& params) {
+  int confirmed = 0;
+  for (const KeyFrame* kf : neighbours) {
+    if (confirmed >= params.min_confirmations) break;
+    Frame frame(kf->frame_id, kf->timestamp_ns, kf->ctx, kf->features);
+    frame.T_cw = kf->T_cw * current.T_cw.inverse() * corrected_T_cw;
+    int matched = 0;
+    for (const KeyFrame* loop_kf : group)
+      matched += search_by_projection(frame, *loop_kf, matched_points(frame), params.projection_window,
+                                      params.projection_max_distance);
+    if (matched < params.min_confirming_inliers) continue;
+    if (optimize_pose(frame) >= params.min_confirming_inliers) ++confirmed;
+  }
+  return confirmed;
 }
 
 LoopMatch verify_loop(const KeyFrame& current, KeyFrame& candidate, const std::vector<KeyFrame*>& group,
-                      const LoopVerificationParams& params) {
+                      const std::vector<const KeyFrame*>& neighbours, const LoopVerificationParams& params) {
   LoopMatch match;
   match.loop = &candidate;
   // The current keyframe as a frame, to reuse the relocalizer's matching and pose optimization.
@@ -121,7 +149,9 @@ LoopMatch verify_loop(const KeyFrame& current, KeyFrame& candidate, const std::v
   drop_outliers(frame);
   match.T_cw = frame.T_cw;
   match.matches = frame.points;
-  match.accepted = match.inliers >= params.min_inliers;
+  if (match.inliers < params.min_inliers) return match;
+  match.confirmations = confirm_loop(current, match.T_cw, group, neighbours, params);
+  match.accepted = match.confirmations >= params.min_confirmations;
   return match;
 }
 
@@ -140,6 +170,13 @@ bool plausible_correction(const Map& map, const KeyFrame& current, const KeyFram
                           const CorrectionGate& gate) {
   const double jump = (corrected_T_cw.centre() - current.T_cw.centre()).norm();
   return jump <= gate.base_m + gate.fraction * travelled_distance(map, loop.id, current.id);
+}
+
+double correction_tilt(const Rigid3& current_T_cw, const Rigid3& corrected_T_cw) {
+  // Old world -> corrected world: a point keeps its place in the current camera.
+  const Eigen::Matrix3d R = corrected_T_cw.R.transpose() * current_T_cw.R;
+  const Eigen::Vector3d phi = so3_log(R);
+  return std::max(std::abs(phi.x()), std::abs(phi.y()));
 }
 
 }  // namespace orbgpu::slam::detail
