@@ -4,8 +4,6 @@
 #include <cmath>
 #include <map>
 
-#include <Eigen/Eigenvalues>
-
 #include "inertial_cost.hpp"
 #include "orbgpu/slam/so3.hpp"
 
@@ -21,8 +19,9 @@ InertialBaTerms::InertialBaTerms(const std::vector<BaKeyFrame>& keyframes, int o
     // A map's root keeps its pose (the gauge) but not its velocity (and, in local BA, not its
     // accel bias). Its gyro bias, the initialization's (or its last refinement's) estimate,
     // starts the bias random walk while the window reaches back to the root: free, it lets a
-    // window turning about one axis trade a horizontal gyro-bias error d for an accel-bias error
-    // g d / yaw rate (the IMU reads alike), and the poses bend to it.
+    // window turning steadily (a constant body rate) trade a horizontal gyro-bias error d for an
+    // accel-bias error g d / yaw rate (the IMU reads alike), and the poses bend to it. Where the
+    // rate varies, the attitude error no longer circles at d / rate and the IMU tells them apart.
     const bool fixed = static_cast<int>(k) >= optimized;
     states_.push_back({static_cast<int>(k), kf, kf->nav, fixed, fixed});
   }
@@ -34,20 +33,28 @@ InertialBaTerms::InertialBaTerms(const std::vector<BaKeyFrame>& keyframes, int o
     if (states_[static_cast<std::size_t>(it->second)].fixed && states_[j].fixed) continue;
     links_.push_back({it->second, static_cast<int>(j), *kf->imu_from_previous});
   }
-  if (hold_root_gyro_bias && turns_about_one_axis(links_))
+  if (hold_root_gyro_bias && turns_steadily(links_))
     for (State& s : states_) s.gyro_bias_fixed = s.gyro_bias_fixed || s.kf->is_root;
 }
 
-bool InertialBaTerms::turns_about_one_axis(const std::vector<Link>& links) {
-  // The intervals' rotation vectors: their scatter's second axis against its first.
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+bool InertialBaTerms::turns_steadily(const std::vector<Link>& links) {
+  // The intervals' mean body rates (rotation vector / dt), weighted by their length: their RMS
+  // deviation from the window's mean rate against that mean's size.
+  double span = 0;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const Link& l : links) {
-    const Eigen::Vector3d phi = so3_log(l.preintegration.delta_rotation());
-    scatter += phi * phi.transpose();
+    mean += so3_log(l.preintegration.delta_rotation());
+    span += l.preintegration.dt();
   }
-  const Eigen::Vector3d eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter, Eigen::EigenvaluesOnly).eigenvalues();
-  if (!(eigenvalues(2) > 0)) return false;
-  return std::sqrt(std::max(eigenvalues(1), 0.0) / eigenvalues(2)) < kSingleAxisRatio;
+  if (!(span > 0)) return false;
+  mean /= span;
+  double spread = 0;
+  for (const Link& l : links) {
+    const double dt = l.preintegration.dt();
+    spread += dt * (so3_log(l.preintegration.delta_rotation()) / dt - mean).squaredNorm();
+  }
+  spread = std::sqrt(spread / span);
+  return mean.norm() > 0 && spread < kSteadyTurnRatio * mean.norm();
 }
 
 void InertialBaTerms::add(BundleProblem& problem, const std::vector<BaKeyFrame>&, const std::vector<int>& pose_of) {

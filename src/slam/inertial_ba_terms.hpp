@@ -17,9 +17,9 @@ class InertialBaTerms final : public BaTerms {
   // first `optimized` are the adjustment's local keyframes (their velocities and biases are
   // optimized, even where the pose is fixed). With `hold_root_gyro_bias` (local BA), a map's
   // root keeps its gyro bias, the IMU initialization's estimate, where the window reaches it
-  // and turns about one axis only (the intervals' rotations: second scatter axis under
-  // kSingleAxisRatio of the first), where a horizontal gyro-bias error and an accel-bias error
-  // explain the IMU alike.
+  // and turns steadily (the intervals' body rates: their RMS deviation from the mean rate under
+  // kSteadyTurnRatio of it), where a horizontal gyro-bias error and an accel-bias error explain
+  // the IMU alike. Turning about one axis at a varying rate does not count (handheld).
   InertialBaTerms(const std::vector<BaKeyFrame>& keyframes, int optimized, const Rigid3& T_bc, bool hold_root_gyro_bias = false);
   BundleProblem::Capacity capacity() const override { return {0, 0, 9 * states_.size()}; }
   void add(BundleProblem& problem, const std::vector<BaKeyFrame>& keyframes, const std::vector<int>& pose_of) override;
@@ -27,8 +27,10 @@ class InertialBaTerms final : public BaTerms {
   void apply() override;
   int links() const { return static_cast<int>(links_.size()); }
   // The raw gyro's 10 half-second intervals, 1-25 s into the accuracy sequences, measure loop
-  // 0.06-0.20, handheld 0.10-0.65 (seed 111: 0.10-0.23), drone 0.29-0.45.
-  static constexpr double kSingleAxisRatio = 0.25;
+  // 0.09-0.24, handheld 0.21-4.9 (seed 111: 0.47-4.9; 0.5-3.8 in its first 5 s), drone >= 2. The
+  // rotation scatter's second axis against its first (the test before) put handheld 111
+  // (0.06-0.19, the axis within 12 deg of vertical) with the loop (0.05-0.18).
+  static constexpr double kSteadyTurnRatio = 0.35;
 
  private:
   struct State {
@@ -43,7 +45,7 @@ class InertialBaTerms final : public BaTerms {
     int i, j;  // into states_
     ImuPreintegration preintegration;
   };
-  static bool turns_about_one_axis(const std::vector<Link>& links);
+  static bool turns_steadily(const std::vector<Link>& links);
 
   std::vector<State> states_;
   std::vector<Link> links_;

@@ -162,5 +162,21 @@ TEST(InertialLocalBa, TheRootsGyroBiasStaysFreeWhereTheWindowTurnsAboutSeveralAx
   EXPECT_NE(s.kfs.front()->nav.bias.gyro, root_bias.gyro);
 }
 
+// Turning about the vertical only, but at a rate that swings back and forth (handheld seed 111:
+// the axis within 12 deg of vertical, yet the rate varies): the attitude error of a horizontal
+// gyro-bias error no longer circles at a fixed radius, the IMU tells the biases apart, and the
+// root's gyro bias stays free. The one-axis test held it here (handheld 111 0.18 -> 0.23 cm).
+TEST(InertialLocalBa, TheRootsGyroBiasStaysFreeWhereTheWindowTurnsAboutOneAxisAtAVaryingRate) {
+  testing::AnalyticTrajectory swing = constant_turn();
+  swing.yaw = {M_PI, {{0.6, 1.2, 0.3}}};  // yaw rate between -0.72 and 0.72 rad/s
+  swing.position[0] = {0.0, {{0.3, 1.2, 0.3}}};
+  swing.position[1] = {0.0, {{0.2, 0.9, 1.0}}};
+  TurnScene s;
+  build_scene(s, swing, 8, 3, Eigen::Vector3d(0, 1.5e-3 / kYawRate, 0));
+  const ImuBias root_bias = s.kfs.front()->nav.bias;
+  solve_window(s, 10, true);
+  EXPECT_NE(s.kfs.front()->nav.bias.gyro, root_bias.gyro);
+}
+
 }  // namespace
 }  // namespace orbgpu::slam
