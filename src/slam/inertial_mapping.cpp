@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "global_bundle_adjustment.hpp"
 #include "inertial_initializer.hpp"
 #include "orbgpu/slam/imu_preintegration.hpp"
 #include "orbgpu/slam/map_point.hpp"
@@ -68,6 +69,16 @@ void InertialMapping::on_keyframe(KeyFrame* kf) {
 }
 
 bool InertialMapping::initialize(KeyFrame* kf, bool refinement) {
+  if (refinement && config_.refinement_visual_ba_iterations > 0) {
+    // Since the initialization, inertial local BA has bent the keyframe poses to its gyro-bias
+    // estimate, so a refinement on those poses confirms that estimate. The young stereo map's
+    // attitudes, which the first estimate rests on, drift (loop seed 3: 1.5 mrad/s about the
+    // horizontal over its first 3 s; the same keyframes 0.0 once later observations refined
+    // them), and under a steady turn local BA holds that error (InertialBaTerms).
+    GlobalBaSnapshot snapshot = gather_global_ba(map_, UINT64_MAX);
+    snapshot.inertial.reset();
+    apply_global_ba(map_, snapshot, solve_global_ba(snapshot, config_.refinement_visual_ba_iterations, nullptr));
+  }
   const std::vector<KeyFrame*> chain = chain_to(kf);
   const Rigid3& T_bc = kf->ctx->imu.T_bc;
   InertialInitInput input;

@@ -171,7 +171,7 @@ void Tracker::on_world_changed(const Rigid3& T_new_old, const ImuBias& bias, con
   last_good_pose_ = last_good_pose_ * T_old_new;
   last_.nav.v_wb = last_.has_nav ? Eigen::Vector3d(T_new_old.R * last_.nav.v_wb) : latest->nav.v_wb;
   last_.nav.bias = bias;
-  last_.set_nav_pose_from_camera();
+  if (last_.ctx) last_.set_nav_pose_from_camera();  // no frame yet: nothing to move (unit tests)
   last_.has_nav = true;
   bias_ = bias;
   if (since_keyframe_) since_keyframe_->reintegrate(bias);

@@ -1,6 +1,7 @@
 // Local BA with the inertial chain (InertialBaTerms) on the loop preset's hard case: a body
 // turning at a constant yaw rate, where a horizontal gyro-bias error and an accelerometer-bias
-// error of g / yaw rate times it explain the IMU alike, so the window alone cannot pin the biases.
+// error of g / yaw rate times it explain the IMU alike, so the window alone cannot pin the biases;
+// and the IMU initialization's refinement on a map that such a window bent (InertialMapping).
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -11,8 +12,10 @@
 
 #include "imu_test_support.hpp"
 #include "inertial_ba_terms.hpp"
+#include "inertial_mapping.hpp"
 #include "orbgpu/slam/imu_preintegration.hpp"
 #include "orbgpu/slam/local_bundle_adjustment.hpp"
+#include "orbgpu/slam/local_mapper.hpp"
 #include "orbgpu/slam/map.hpp"
 #include "orbgpu/slam/map_point.hpp"
 #include "slam_test_support.hpp"
@@ -54,7 +57,11 @@ std::shared_ptr<const FrameContext> inertial_context() {
   return std::make_shared<const FrameContext>(c);
 }
 
-void build_scene(TurnScene& s, const testing::AnalyticTrajectory& traj, int keyframes, unsigned seed, const Eigen::Vector3d& visual_tilt) {
+// visual_tilt: the keyframes' attitudes are off by it; with `seen_from_truth` the points are seen
+// from the true poses (a map whose poses were bent away from what vision sees), else from the
+// tilted ones (vision agrees with the tilt).
+void build_scene(TurnScene& s, const testing::AnalyticTrajectory& traj, int keyframes, unsigned seed, const Eigen::Vector3d& visual_tilt,
+                 bool seen_from_truth = false) {
   std::mt19937 rng(seed);
   std::mt19937_64 imu_rng(seed);
   const auto ctx = inertial_context();
@@ -74,8 +81,9 @@ void build_scene(TurnScene& s, const testing::AnalyticTrajectory& traj, int keyf
     const testing::BodyTruth truth = traj.at(static_cast<double>(t_ns) * 1e-9);
     const Rigid3 T_wb{truth.R_wb * so3_exp(visual_tilt), truth.p};
     const Rigid3 T_cw = (T_wb * ctx->imu.T_bc).inverse();
+    const Rigid3 T_cw_seen = seen_from_truth ? (Rigid3{truth.R_wb, truth.p} * ctx->imu.T_bc).inverse() : T_cw;
     std::vector<int> index_of;
-    Frame f(static_cast<std::uint64_t>(k), t_ns, ctx, testing::observe(wall, T_cw, *ctx, 1.0, rng, index_of, 6.0));
+    Frame f(static_cast<std::uint64_t>(k), t_ns, ctx, testing::observe(wall, T_cw_seen, *ctx, seen_from_truth ? 0.2 : 1.0, rng, index_of, 6.0));
     f.T_cw = T_cw;
     KeyFrame* kf = s.map.create_keyframe(f);
     kf->is_root = k == 0;
@@ -176,6 +184,42 @@ TEST(InertialLocalBa, TheRootsGyroBiasStaysFreeWhereTheWindowTurnsAboutOneAxisAt
   const ImuBias root_bias = s.kfs.front()->nav.bias;
   solve_window(s, 10, true);
   EXPECT_NE(s.kfs.front()->nav.bias.gyro, root_bias.gyro);
+}
+
+// The IMU initialization's refinement on a map that inertial BA bent to a gyro-bias error: the
+// keyframe attitudes tilted by 3.75 mrad about the body's horizontal y axis under the constant
+// turn (a gyro-bias error of 1.5 mrad/s) and every keyframe carrying that error, while the
+// points are where vision sees them. Fitted to the bent poses, the refinement confirms the
+// error; after the visual-only global BA it finds the true bias.
+// The points are seen with 0.2 px of noise, so that vision alone pins the relative attitudes well
+// below the bend.
+double refined_gyro_bias_relative_error(int visual_ba_iterations) {
+  TurnScene s;
+  const Eigen::Vector3d tilt(0, 1.5e-3 / kYawRate, 0);
+  build_scene(s, constant_turn(), 8, 4, tilt, true);
+  const Eigen::Vector3d bent_bias = s.true_bias.gyro + Eigen::Vector3d(1.5e-3, 0, 0);
+  for (KeyFrame* kf : s.kfs) kf->nav.bias.gyro = bent_bias;
+  SlamConfig config;
+  config.sequential = true;
+  config.inertial = true;
+  config.refinement_visual_ba_iterations = visual_ba_iterations;
+  LocalMapper mapper(s.map, false);
+  Tracker tracker(s.map, config);
+  detail::InertialMapping mapping(s.map, tracker, mapper, config);
+  // Initialized 15 s before the last keyframe, refined once: the next keyframe refines again.
+  mapping.restore(s.kfs.back()->timestamp_ns - 15'000'000'000, 1);
+  mapping.on_keyframe(s.kfs.back());
+  EXPECT_EQ(mapping.refinements(), 2);
+  const std::vector<InertialEvent> events = mapping.events();
+  EXPECT_TRUE(!events.empty() && events.back().kind == "refined") << (events.empty() ? "" : events.back().detail);
+  return (s.kfs.back()->nav.bias.gyro - s.true_bias.gyro).norm() / s.true_bias.gyro.norm();
+}
+
+TEST(InertialRefinement, AVisualBaFirstUndoesTheBendOfTheGyroBiasError) {
+  // Issue 21's target: the gyro bias within 10 % of the true one (1.1 mrad/s here; the bend is
+  // 1.5 mrad/s).
+  EXPECT_GT(refined_gyro_bias_relative_error(0), 0.1) << "refined on the bent poses";
+  EXPECT_LT(refined_gyro_bias_relative_error(SlamConfig{}.refinement_visual_ba_iterations), 0.1);
 }
 
 }  // namespace

@@ -26,6 +26,10 @@ struct SlamConfig {
   int init_min_keyframes = 5;               // visual-inertial initialization: keyframes needed,
   double init_min_span_s = 1.0;             // the time they span,
   double init_min_rotation_rad = 0.1;       // and the rotation that makes the accel bias observable
+  // Before each refinement of the IMU initialization, a visual-only global BA of this many
+  // iterations restores the keyframe poses as vision alone sees them (0: refine on the poses as
+  // they are, shaped by inertial BA with the previous bias estimate).
+  int refinement_visual_ba_iterations = 20;
 };
 
 // Reads Stereo.ThDepth / ThDepth and Camera.fps / Camera1.fps from an ORB-SLAM3 settings file
