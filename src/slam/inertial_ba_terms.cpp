@@ -33,25 +33,27 @@ InertialBaTerms::InertialBaTerms(const std::vector<BaKeyFrame>& keyframes, int o
     if (states_[static_cast<std::size_t>(it->second)].fixed && states_[j].fixed) continue;
     links_.push_back({it->second, static_cast<int>(j), *kf->imu_from_previous});
   }
-  if (hold_root_gyro_bias && turns_steadily(links_))
+  std::vector<const ImuPreintegration*> intervals;
+  for (const Link& l : links_) intervals.push_back(&l.preintegration);
+  if (hold_root_gyro_bias && turns_steadily(intervals))
     for (State& s : states_) s.gyro_bias_fixed = s.gyro_bias_fixed || s.kf->is_root;
 }
 
-bool InertialBaTerms::turns_steadily(const std::vector<Link>& links) {
+bool InertialBaTerms::turns_steadily(const std::vector<const ImuPreintegration*>& intervals) {
   // The intervals' mean body rates (rotation vector / dt), weighted by their length: their RMS
   // deviation from the window's mean rate against that mean's size.
   double span = 0;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const Link& l : links) {
-    mean += so3_log(l.preintegration.delta_rotation());
-    span += l.preintegration.dt();
+  for (const ImuPreintegration* p : intervals) {
+    mean += so3_log(p->delta_rotation());
+    span += p->dt();
   }
   if (!(span > 0)) return false;
   mean /= span;
   double spread = 0;
-  for (const Link& l : links) {
-    const double dt = l.preintegration.dt();
-    spread += dt * (so3_log(l.preintegration.delta_rotation()) / dt - mean).squaredNorm();
+  for (const ImuPreintegration* p : intervals) {
+    const double dt = p->dt();
+    spread += dt * (so3_log(p->delta_rotation()) / dt - mean).squaredNorm();
   }
   spread = std::sqrt(spread / span);
   return mean.norm() > 0 && spread < kSteadyTurnRatio * mean.norm();

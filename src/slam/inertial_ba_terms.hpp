@@ -26,6 +26,8 @@ class InertialBaTerms final : public BaTerms {
   void read(BundleProblem& problem) override;
   void apply() override;
   int links() const { return static_cast<int>(links_.size()); }
+  // Whether the body turns steadily over these intervals (the test above).
+  static bool turns_steadily(const std::vector<const ImuPreintegration*>& intervals);
   // The raw gyro's 10 half-second intervals, 1-25 s into the accuracy sequences, measure loop
   // 0.09-0.24, handheld 0.21-4.9 (seed 111: 0.47-4.9; 0.5-3.8 in its first 5 s), drone >= 2. The
   // rotation scatter's second axis against its first (the test before) put handheld 111
@@ -45,7 +47,6 @@ class InertialBaTerms final : public BaTerms {
     int i, j;  // into states_
     ImuPreintegration preintegration;
   };
-  static bool turns_steadily(const std::vector<Link>& links);
 
   std::vector<State> states_;
   std::vector<Link> links_;

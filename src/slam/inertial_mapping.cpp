@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "global_bundle_adjustment.hpp"
+#include "inertial_ba_terms.hpp"
 #include "inertial_initializer.hpp"
 #include "orbgpu/slam/imu_preintegration.hpp"
 #include "orbgpu/slam/map_point.hpp"
@@ -23,6 +24,13 @@ std::vector<KeyFrame*> chain_to(KeyFrame* kf) {
 }
 
 double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
+
+bool chain_turns_steadily(KeyFrame* kf) {
+  std::vector<const ImuPreintegration*> intervals;
+  for (KeyFrame* k : chain_to(kf))
+    if (k->previous && k->imu_from_previous && !k->imu_from_previous->empty()) intervals.push_back(k->imu_from_previous.get());
+  return InertialBaTerms::turns_steadily(intervals);
+}
 
 }  // namespace
 
@@ -69,12 +77,13 @@ void InertialMapping::on_keyframe(KeyFrame* kf) {
 }
 
 bool InertialMapping::initialize(KeyFrame* kf, bool refinement) {
-  if (refinement && config_.refinement_visual_ba_iterations > 0) {
+  if (refinement && config_.refinement_visual_ba_iterations > 0 && chain_turns_steadily(kf)) {
     // Since the initialization, inertial local BA has bent the keyframe poses to its gyro-bias
     // estimate, so a refinement on those poses confirms that estimate. The young stereo map's
     // attitudes, which the first estimate rests on, drift (loop seed 3: 1.5 mrad/s about the
     // horizontal over its first 3 s; the same keyframes 0.0 once later observations refined
-    // them), and under a steady turn local BA holds that error (InertialBaTerms).
+    // them), and under a steady turn local BA holds that error (InertialBaTerms). Elsewhere the
+    // gyro bias is free in local BA and the BA cost accuracy (drone seed 122: 0.37 -> 0.56 cm).
     GlobalBaSnapshot snapshot = gather_global_ba(map_, UINT64_MAX);
     snapshot.inertial.reset();
     apply_global_ba(map_, snapshot, solve_global_ba(snapshot, config_.refinement_visual_ba_iterations, nullptr));

@@ -186,6 +186,29 @@ TEST(InertialLocalBa, TheRootsGyroBiasStaysFreeWhereTheWindowTurnsAboutOneAxisAt
   EXPECT_NE(s.kfs.front()->nav.bias.gyro, root_bias.gyro);
 }
 
+// The steady-turn test on 0.5 s intervals: the loop's constant turn passes, a swinging yaw rate
+// (one axis) and a handheld motion (several axes) do not.
+bool turns_steadily(const testing::AnalyticTrajectory& traj) {
+  std::mt19937_64 rng(9);
+  const ImuNoise noise;
+  const ImuMeasurements samples = traj.samples(0, 6'000'000'000, 5'000'000, ImuBias{}, &noise, &rng);
+  std::vector<ImuPreintegration> intervals;
+  for (std::int64_t t = 0; t < 5'500'000'000; t += 500'000'000)
+    intervals.push_back(ImuPreintegration::from_samples(samples, t, t + 500'000'000, ImuBias{}, noise));
+  std::vector<const ImuPreintegration*> pointers;
+  for (const ImuPreintegration& p : intervals) pointers.push_back(&p);
+  return detail::InertialBaTerms::turns_steadily(pointers);
+}
+
+TEST(InertialLocalBa, TheSteadyTurnTestTellsTheLoopFromAHandheldMotion) {
+  EXPECT_TRUE(turns_steadily(constant_turn()));
+  testing::AnalyticTrajectory swing = constant_turn();
+  swing.yaw = {M_PI, {{0.6, 1.2, 0.3}}};
+  EXPECT_FALSE(turns_steadily(swing));
+  EXPECT_FALSE(turns_steadily(testing::wavy_trajectory()));
+  EXPECT_FALSE(detail::InertialBaTerms::turns_steadily({})) << "no interval, no turn";
+}
+
 // The IMU initialization's refinement on a map that inertial BA bent to a gyro-bias error: the
 // keyframe attitudes tilted by 3.75 mrad about the body's horizontal y axis under the constant
 // turn (a gyro-bias error of 1.5 mrad/s) and every keyframe carrying that error, while the
