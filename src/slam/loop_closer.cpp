@@ -353,7 +353,7 @@ LoopCloser::Attempt LoopCloser::attempt_loop(KeyFrame* kf, KeyFrame* candidate, 
   {
     std::lock_guard<std::mutex> map_lock(map_.mutex());
     if (map_.epoch() != snapshot->epoch()) return Attempt::Stale;
-    event.jump_m = (match.T_cw.centre() - kf->T_cw.centre()).norm();
+    if (match.inliers > 0) event.jump_m = (match.T_cw.centre() - kf->T_cw.centre()).norm();
     if (match.accepted && !detail::plausible_correction(map_, *kf, *candidate, match.T_cw)) {
       event.accepted = false;
       event.implausible = true;

@@ -66,7 +66,8 @@ struct LoopEvent {
   int retry = 0;
   bool accepted = false;
   // How far the loop would move the current camera centre, and whether that was more than
-  // travelled distance allows (rejected: a look-alike place, not a revisit).
+  // travelled distance allows (rejected: a look-alike place, not a revisit); 0 where the
+  // verification found no pose.
   double jump_m = 0;
   bool implausible = false;
   // The tilt (rad) of the world's correction; stereo-inertial with the IMU initialized a loop
