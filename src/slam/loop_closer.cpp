@@ -313,7 +313,7 @@ bool LoopCloser::verify_and_close(KeyFrame* kf, KeyFrame* candidate, int retry, 
   LoopEvent event;
   event.retry = retry;
   for (int attempt = 1;; ++attempt) {
-    if (attempt_loop(kf, candidate, event) == Attempt::Done) break;
+    if (attempt_loop(kf, candidate, event, unconfirmed) == Attempt::Done) break;
     if (attempt == kMaxAttempts) {
       event.accepted = false;
       break;
@@ -322,9 +322,6 @@ bool LoopCloser::verify_and_close(KeyFrame* kf, KeyFrame* candidate, int retry, 
     ++stats_.verifications_redone;
   }
   event.ms = ms_since(t0);
-  unconfirmed = !event.accepted && !event.implausible && !event.tilted &&
-                event.inliers >= detail::LoopVerificationParams{}.min_inliers &&
-                event.confirmations < detail::LoopVerificationParams{}.min_confirmations;
   std::lock_guard<std::mutex> lock(mutex_);
   stats_.events.push_back(event);
   stats_.accepted += event.accepted ? 1 : 0;
@@ -332,7 +329,7 @@ bool LoopCloser::verify_and_close(KeyFrame* kf, KeyFrame* candidate, int retry, 
   return event.accepted;
 }
 
-LoopCloser::Attempt LoopCloser::attempt_loop(KeyFrame* kf, KeyFrame* candidate, LoopEvent& event) {
+LoopCloser::Attempt LoopCloser::attempt_loop(KeyFrame* kf, KeyFrame* candidate, LoopEvent& event, bool& unconfirmed) {
   std::unique_ptr<detail::LoopSnapshot> snapshot;
   {
     std::lock_guard<std::mutex> map_lock(map_.mutex());
@@ -350,6 +347,7 @@ LoopCloser::Attempt LoopCloser::attempt_loop(KeyFrame* kf, KeyFrame* candidate, 
   event.inliers = match.inliers;
   event.confirmations = match.confirmations;
   event.accepted = match.accepted;
+  unconfirmed = match.lacks_only_confirmation;
   {
     std::lock_guard<std::mutex> map_lock(map_.mutex());
     if (map_.epoch() != snapshot->epoch()) return Attempt::Stale;

@@ -152,6 +152,7 @@ LoopMatch verify_loop(const KeyFrame& current, KeyFrame& candidate, const std::v
   if (match.inliers < params.min_inliers) return match;
   match.confirmations = confirm_loop(current, match.T_cw, group, neighbours, params);
   match.accepted = match.confirmations >= params.min_confirmations;
+  match.lacks_only_confirmation = !match.accepted;
   return match;
 }
 

@@ -42,6 +42,7 @@ struct LoopMatch {
   std::vector<MapPoint*> matches;
   int bow_matches = 0, ransac_inliers = 0, inliers = 0;
   int confirmations = 0;  // covisible keyframes of the current one that confirmed the loop's pose
+  bool lacks_only_confirmation = false;  // enough inliers, too few confirmations
 };
 
 // Verifies `candidate` as a loop of `current`. `current` must have its bag of words.

@@ -198,7 +198,8 @@ class LoopCloser {
   bool retry_pending();
   void drop_pending();
   static constexpr int kMaxRetries = 2;
-  Attempt attempt_loop(KeyFrame* kf, KeyFrame* candidate, LoopEvent& event);
+  // `unconfirmed`: the verification lacked only the covisible keyframes' confirmation.
+  Attempt attempt_loop(KeyFrame* kf, KeyFrame* candidate, LoopEvent& event, bool& unconfirmed);
   Attempt close(KeyFrame* kf, KeyFrame* loop, std::vector<MapPoint*> matches, const Rigid3& T_cw, std::uint64_t epoch,
                 LoopEvent& event);
   void start_global_ba(std::uint64_t loop_kf_id);
